@@ -1,0 +1,20 @@
+package org.collisionsim.vehicle;
+
+import java.net.InetSocketAddress;
+
+/** Where a vehicle speaks MAVLink. */
+public sealed interface MavEndpoint {
+
+    InetSocketAddress address();
+
+    /**
+     * The vehicle sends datagrams from this address to the controller's UDP address (as MAVProxy's
+     * {@code --out} does); the controller tells drones apart by this source address.
+     */
+    record Udp(InetSocketAddress address) implements MavEndpoint {
+    }
+
+    /** The vehicle listens on this TCP address (SITL's 5760 + 10·n); the controller connects to it. */
+    record Tcp(InetSocketAddress address) implements MavEndpoint {
+    }
+}
