@@ -1,0 +1,36 @@
+package org.collisionsim.experiment;
+
+import java.util.List;
+import java.util.Map;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.report.BeaconStats;
+
+/**
+ * The protocol under test, as the experiment sees it: started once every drone has a GPS fix (SPEC §2), stopped
+ * at the end, then asked for its per-drone figures.
+ */
+public interface Avoidance extends AutoCloseable {
+
+    /** "off", or the protocol's name. */
+    String name();
+
+    /** Every parameter, for the results. */
+    Map<String, String> describe();
+
+    void start(List<Drone> drones);
+
+    /** The test has begun: drones fly their missions now. */
+    void testStarted(long simNanos);
+
+    /** Seconds in each protocol state by state name, from the start of the test to {@code untilNanos}. */
+    Map<String, Double> stateTimesS(int droneId, long untilNanos);
+
+    int risksSolved(int droneId);
+
+    boolean emergencyLanded(int droneId);
+
+    BeaconStats beaconStats();
+
+    @Override
+    void close();
+}

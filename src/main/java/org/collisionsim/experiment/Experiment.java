@@ -1,0 +1,343 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ScheduledFuture;
+import java.util.function.Function;
+import java.util.function.Predicate;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.geo.UtmPoint;
+import org.collisionsim.mavlink.CommandResult;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mavlink.MavController;
+import org.collisionsim.mission.Mission;
+import org.collisionsim.mission.MissionItem;
+import org.collisionsim.mission.Scenario;
+import org.collisionsim.report.CollisionRecord;
+import org.collisionsim.report.DroneResult;
+import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.Vehicle;
+import org.collisionsim.vehicle.VehicleBackend;
+
+/**
+ * One run of a scenario, headless, through the lifecycle of SPEC §3: boot the vehicles, wait for every GPS fix,
+ * set up, take off, start the test, wait until every drone has landed, shut down. A drone that dies, refuses a
+ * command after the controller's retries, or makes no progress aborts the run: the others land and the results
+ * are still built.
+ */
+public final class Experiment {
+
+    /** Altitude fraction at which a take-off counts as done (SPEC §3). */
+    private static final double TAKE_OFF_DONE = 0.95;
+    /** The experiment thread wakes at least this often (wall) to check deadlines and dead vehicles. */
+    private static final long WAKE_MS = 100;
+
+    /** Whether a collision stops the run (land everyone) or is only recorded (runs without avoidance). */
+    public enum CollisionPolicy { STOP, RECORD }
+
+    private final Scenario scenario;
+    private final ExperimentConfig config;
+    private final SimClock clock;
+    private final SimScheduler scheduler;
+    private final VehicleBackend backend;
+    private final MavController controller;
+    private final Avoidance avoidance;
+    private final CollisionMonitor collisionMonitor;
+    private final Duration collisionCheckPeriod;
+    private final CollisionPolicy collisionPolicy;
+    private final ExperimentListener listener;
+    private final Utm utm;
+
+    private final Object notifier = new Object();
+    private final List<DroneRun> runs = new ArrayList<>();
+    private final List<CollisionRecord> collisions = new CopyOnWriteArrayList<>();
+    private volatile Phase phase = Phase.CONFIGURING;
+    private volatile long testStartNanos = -1;
+
+    public Experiment(Scenario scenario, ExperimentConfig config, SimClock clock, SimScheduler scheduler,
+                      VehicleBackend backend, MavController controller, Avoidance avoidance,
+                      CollisionMonitor collisionMonitor, Duration collisionCheckPeriod,
+                      CollisionPolicy collisionPolicy, ExperimentListener listener) {
+        if (config.drones() < 1 || config.drones() > scenario.droneCount()) {
+            throw new IllegalArgumentException("drones must be 1.." + scenario.droneCount());
+        }
+        this.scenario = scenario;
+        this.config = config;
+        this.clock = clock;
+        this.scheduler = scheduler;
+        this.backend = backend;
+        this.controller = controller;
+        this.avoidance = avoidance;
+        this.collisionMonitor = collisionMonitor;
+        this.collisionCheckPeriod = collisionCheckPeriod;
+        this.collisionPolicy = collisionPolicy;
+        this.listener = listener;
+        this.utm = Utm.containing(scenario.mission(1).start());
+    }
+
+    public Phase phase() {
+        return phase;
+    }
+
+    /** Runs the whole lifecycle; never leaves a vehicle running. */
+    public RunResult run() {
+        String abortReason = null;
+        ScheduledFuture<?> collisionTask = null;
+        try {
+            enter(Phase.STARTING);
+            startVehicles();
+            awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.online() && r.drone.state().gpsReady());
+            avoidance.start(drones());
+            event("every drone has a GPS fix; setting up missions");
+            awaitCommands("setup", r -> r.drone.setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
+            enter(Phase.READY_TO_FLY);
+
+            enter(Phase.TAKING_OFF);
+            awaitCommands("take-off", r -> r.drone.takeOffSequence(r.mission.takeOffAltitudeM()));
+            awaitAll("take-off altitude", config.takeOffTimeout(),
+                    r -> r.drone.state().relativeAltM() >= TAKE_OFF_DONE * r.mission.takeOffAltitudeM());
+            enter(Phase.READY_TO_BEGIN);
+
+            enter(Phase.TEST_IN_PROGRESS);
+            testStartNanos = clock.nanos();
+            runs.forEach(r -> r.testStarted(testStartNanos));
+            avoidance.testStarted(testStartNanos);
+            collisionTask = scheduler.every(collisionCheckPeriod, this::checkCollisions);
+            awaitCommands("start", r -> r.drone.startMission(r.speedMps, 1));
+            awaitLandings();
+            enter(Phase.TEST_FINISHED);
+        } catch (RunAbort e) {
+            abortReason = e.getMessage();
+            event("aborting: " + abortReason);
+            landEveryone();
+        } finally {
+            if (collisionTask != null) {
+                collisionTask.cancel(false);
+            }
+            avoidance.close();
+            enter(Phase.SHUTTING_DOWN);
+        }
+        RunResult result = result(abortReason);
+        shutDown();
+        return result;
+    }
+
+    private List<Drone> drones() {
+        return runs.stream().map(r -> r.drone).toList();
+    }
+
+    private void startVehicles() throws RunAbort {
+        for (int id = 1; id <= config.drones(); id++) {
+            Mission m = scenario.mission(id);
+            Vehicle v = backend.create(id, m.start(), m.startHeadingDeg(), controller.udpAddress());
+            try {
+                v.start();
+            } catch (IOException e) {
+                v.close();
+                throw new RunAbort("drone " + id + " did not start: " + e.getMessage());
+            }
+            Drone d = controller.attach(id, v.endpoint());
+            DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
+                    listener, notifier);
+            d.addListener(run);
+            runs.add(run);
+        }
+        event(config.drones() + " " + backend.name() + " vehicles started");
+    }
+
+    /** The uploaded mission: home at seq 0, the mission's items, and LAND appended (SPEC §3). */
+    static List<MissionItem> upload(Mission m) {
+        List<MissionItem> items = new ArrayList<>();
+        items.add(MissionItem.waypoint(m.start()));
+        items.addAll(m.items());
+        items.add(MissionItem.landHere());
+        return items;
+    }
+
+    /** Sends one order to every drone at once and waits for all of them; any failure aborts. */
+    private void awaitCommands(String what, Function<DroneRun, CompletableFuture<CommandResult>> order)
+            throws RunAbort {
+        Map<DroneRun, CompletableFuture<CommandResult>> pending = new LinkedHashMap<>();
+        for (DroneRun r : runs) {
+            pending.put(r, order.apply(r));
+        }
+        for (Map.Entry<DroneRun, CompletableFuture<CommandResult>> e : pending.entrySet()) {
+            CommandResult result = waitFor(e.getValue());
+            if (!result.ok()) {
+                throw new RunAbort("drone " + e.getKey().id + " " + what + " failed: " + result);
+            }
+        }
+    }
+
+    private CommandResult waitFor(CompletableFuture<CommandResult> f) throws RunAbort {
+        while (true) {
+            checkVehiclesAlive();
+            try {
+                return f.get(WAKE_MS, java.util.concurrent.TimeUnit.MILLISECONDS);
+            } catch (java.util.concurrent.TimeoutException e) {
+                // still pending: the controller's own timeouts end it
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new RunAbort("interrupted");
+            } catch (java.util.concurrent.ExecutionException e) {
+                return CommandResult.FAILED;
+            }
+        }
+    }
+
+    private void awaitAll(String what, Duration timeout, Predicate<DroneRun> done) throws RunAbort {
+        long deadline = clock.nanos() + timeout.toNanos();
+        while (true) {
+            checkVehiclesAlive();
+            List<DroneRun> waiting = runs.stream().filter(done.negate()).toList();
+            if (waiting.isEmpty()) {
+                return;
+            }
+            if (clock.nanos() > deadline) {
+                throw new RunAbort("drone " + waiting.get(0).id + " did not reach " + what + " within "
+                        + timeout.toSeconds() + " s");
+            }
+            pause();
+        }
+    }
+
+    private void awaitLandings() throws RunAbort {
+        long deadline = testStartNanos + config.testTimeout().toNanos();
+        while (!runs.stream().allMatch(DroneRun::landed)) {
+            checkVehiclesAlive();
+            long now = clock.nanos();
+            if (now > deadline) {
+                throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
+            }
+            for (DroneRun r : runs) {
+                if (!r.landed() && now - r.progressNanos() > config.stallTimeout().toNanos()) {
+                    throw new RunAbort("drone " + r.id + " made no progress for " + config.stallTimeout().toSeconds()
+                            + " s");
+                }
+            }
+            if (collisionPolicy == CollisionPolicy.STOP && !collisions.isEmpty()) {
+                landEveryone();
+                return;
+            }
+            pause();
+        }
+    }
+
+    private void checkCollisions() {
+        Map<Integer, UtmPoint> positions = new LinkedHashMap<>();
+        for (DroneRun r : runs) {
+            DroneState s = r.drone.state();
+            if (s.hasPosition() && !r.landed()) {
+                positions.put(r.id, utm.toUtm(s.position().withAltM(s.relativeAltM())));
+            }
+        }
+        List<CollisionRecord> found = collisionMonitor.check(positions, testTimeS(clock.nanos()));
+        for (CollisionRecord c : found) {
+            collisions.add(c);
+            event(String.format(java.util.Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)", c.droneA(),
+                    c.droneB(), c.distanceM()));
+        }
+        if (!found.isEmpty()) {
+            synchronized (notifier) {
+                notifier.notifyAll();
+            }
+        }
+    }
+
+    /** Lands every drone still flying and waits (bounded) for them to disarm. */
+    private void landEveryone() {
+        List<CompletableFuture<CommandResult>> orders = new ArrayList<>();
+        for (DroneRun r : runs) {
+            if (r.drone.state().armed()) {
+                orders.add(r.drone.land());
+            }
+        }
+        orders.forEach(f -> f.exceptionally(t -> CommandResult.FAILED));
+        long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
+        while (clock.nanos() < deadline
+                && runs.stream().anyMatch(r -> r.drone.state().armed() && !r.vehicle.died().isDone())) {
+            pause();
+        }
+    }
+
+    private void checkVehiclesAlive() throws RunAbort {
+        for (DroneRun r : runs) {
+            CompletableFuture<String> died = r.vehicle.died();
+            if (died.isDone()) {
+                throw new RunAbort("drone " + r.id + " died: " + died.getNow("unknown reason"));
+            }
+        }
+    }
+
+    private void pause() throws RunAbort {
+        synchronized (notifier) {
+            try {
+                notifier.wait(WAKE_MS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new RunAbort("interrupted");
+            }
+        }
+    }
+
+    private void enter(Phase next) {
+        phase = next;
+        listener.phase(next, clock.seconds());
+    }
+
+    private void event(String text) {
+        listener.event(text, clock.seconds());
+    }
+
+    private double testTimeS(long nanos) {
+        return testStartNanos < 0 ? 0 : (nanos - testStartNanos) / 1e9;
+    }
+
+    private RunResult result(String abortReason) {
+        long now = clock.nanos();
+        List<DroneResult> drones = new ArrayList<>();
+        double testEnd = 0;
+        for (DroneRun r : runs) {
+            long end = r.landed() ? r.landedNanos() : now;
+            double flight = testStartNanos < 0 ? 0 : testTimeS(end);
+            testEnd = Math.max(testEnd, flight);
+            drones.add(new DroneResult(r.id, r.speedMps, flight, r.landed(), r.waypointsReached(),
+                    testStartNanos < 0 ? Map.of() : avoidance.stateTimesS(r.id, end), avoidance.risksSolved(r.id),
+                    avoidance.emergencyLanded(r.id), r.track()));
+        }
+        Outcome outcome = abortReason != null ? Outcome.ABORTED
+                : collisionPolicy == CollisionPolicy.STOP && !collisions.isEmpty() ? Outcome.COLLISION
+                : Outcome.COMPLETED;
+        Map<String, String> configuration = new LinkedHashMap<>();
+        configuration.put("scenario", scenario.folder().toString());
+        configuration.put("backend", backend.name());
+        configuration.put("collisions", collisionPolicy.name().toLowerCase(java.util.Locale.ROOT));
+        configuration.putAll(config.describe());
+        configuration.putAll(avoidance.describe());
+        return new RunResult(scenario.name(), backend.name(), avoidance.name(), config.speedup(), config.seed(),
+                outcome.label(), abortReason, testEnd, drones, collisions, collisionMonitor.minSeparationM(),
+                avoidance.beaconStats(), configuration);
+    }
+
+    private void shutDown() {
+        for (DroneRun r : runs) {
+            r.vehicle.close();
+        }
+    }
+
+    /** Why a run stops early; its message is the one line reported. */
+    private static final class RunAbort extends Exception {
+        RunAbort(String message) {
+            super(message);
+        }
+    }
+}

@@ -1,0 +1,25 @@
+package org.collisionsim.report;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * One drone's results.
+ *
+ * @param flightTimeS       from the start of the test to this drone's landing (disarmed); to the end of the run
+ *                          when it did not land
+ * @param stateTimesS       seconds spent in each protocol state, keyed by state name (NORMAL ... EMERGENCY_LAND)
+ * @param risksSolved       avoidance events this drone took part in
+ * @param track             its position reports (not serialised into summary.json)
+ */
+public record DroneResult(int id, double speedMps, double flightTimeS, boolean landed, int waypointsReached,
+                          Map<String, Double> stateTimesS, int risksSolved, boolean emergencyLanded,
+                          List<TrackSample> track) {
+
+    public DroneResult {
+        stateTimesS = Collections.unmodifiableMap(new LinkedHashMap<>(stateTimesS));
+        track = List.copyOf(track);
+    }
+}

@@ -1,0 +1,27 @@
+package org.collisionsim.report;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Everything a run reports; written as summary.txt, summary.json and drone-&lt;id&gt;.csv.
+ *
+ * @param outcome        completed, collision or aborted
+ * @param abortReason    why it was aborted, or null
+ * @param testDurationS  from the start of the test to the last landing (or to the end of the run)
+ * @param minSeparationM smallest 3D distance between any two drones during the test (NaN with one drone)
+ * @param configuration  every value used, so the run can be repeated
+ */
+public record RunResult(String scenario, String backend, String protocol, double speedup, long seed, String outcome,
+                        String abortReason, double testDurationS, List<DroneResult> drones,
+                        List<CollisionRecord> collisions, double minSeparationM, BeaconStats beacons,
+                        Map<String, String> configuration) {
+
+    public RunResult {
+        drones = List.copyOf(drones);
+        collisions = List.copyOf(collisions);
+        configuration = Collections.unmodifiableMap(new LinkedHashMap<>(configuration));
+    }
+}

@@ -1,0 +1,78 @@
+package org.collisionsim.report;
+
+import java.util.Locale;
+import java.util.Map;
+
+/** summary.txt: what the thesis' results dialog shows, then the configuration used. */
+public final class SummaryText {
+
+    private SummaryText() {
+    }
+
+    public static String format(RunResult r) {
+        StringBuilder sb = new StringBuilder();
+        sb.append("CollisionSimulator results\n");
+        sb.append(line("scenario", r.scenario()));
+        sb.append(line("backend", r.backend()));
+        sb.append(line("protocol", r.protocol()));
+        sb.append(line("outcome", r.outcome() + (r.abortReason() == null ? "" : " (" + r.abortReason() + ")")));
+        sb.append(line("test duration", minSec(r.testDurationS())));
+        sb.append(line("minimum separation",
+                Double.isNaN(r.minSeparationM()) ? "n/a" : String.format(Locale.ROOT, "%.1f m", r.minSeparationM())));
+        sb.append('\n');
+        for (DroneResult d : r.drones()) {
+            sb.append(String.format(Locale.ROOT, "Drone %d (%.1f m/s): flight time %s%s, %d waypoints reached%n",
+                    d.id(), d.speedMps(), minSec(d.flightTimeS()), d.landed() ? "" : " (not landed)",
+                    d.waypointsReached()));
+            for (Map.Entry<String, Double> e : d.stateTimesS().entrySet()) {
+                sb.append(String.format(Locale.ROOT, "    %-16s %s%n", stateLabel(e.getKey()), minSec(e.getValue())));
+            }
+            if (d.risksSolved() > 0 || d.emergencyLanded()) {
+                sb.append(String.format(Locale.ROOT, "    risks solved %d%s%n", d.risksSolved(),
+                        d.emergencyLanded() ? ", emergency landing" : ""));
+            }
+        }
+        sb.append('\n');
+        if (r.collisions().isEmpty()) {
+            sb.append("No collision.\n");
+        }
+        for (CollisionRecord c : r.collisions()) {
+            sb.append(String.format(Locale.ROOT, "COLLISION between drones %d and %d at %s (%.1f m)%n", c.droneA(),
+                    c.droneB(), minSec(c.timeS()), c.distanceM()));
+        }
+        BeaconStats b = r.beacons();
+        if (b.sent() > 0) {
+            sb.append(String.format(Locale.ROOT, "Beacons: %d sent, %d delivered, %d lost by the link model, "
+                    + "%d malformed%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed()));
+        }
+        sb.append("\nConfiguration\n");
+        r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));
+        return sb.toString();
+    }
+
+    private static String line(String key, String value) {
+        return String.format(Locale.ROOT, "%-20s %s%n", key + ":", value);
+    }
+
+    /** The thesis' results dialog names the states this way. */
+    private static String stateLabel(String state) {
+        return switch (state) {
+            case "NORMAL" -> "Normal flight";
+            case "STAND_STILL" -> "Stand still";
+            case "MOVING_ASIDE" -> "Moving aside";
+            case "GO_ON_PLEASE" -> "Go on please";
+            case "PASSING_BY" -> "Passing by";
+            case "EMERGENCY_LAND" -> "Emergency land";
+            default -> state;
+        };
+    }
+
+    /** m:ss, as in the thesis tables, with the seconds too. */
+    public static String minSec(double seconds) {
+        if (Double.isNaN(seconds)) {
+            return "n/a";
+        }
+        long s = Math.round(seconds);
+        return String.format(Locale.ROOT, "%d:%02d (%.1f s)", s / 60, s % 60, seconds);
+    }
+}
