@@ -32,10 +32,15 @@ public record MissionItem(int command, int frame, float param1, float param2, fl
         return new MissionItem(CMD_NAV_LAND, FRAME_GLOBAL_RELATIVE_ALT, 0, 0, 0, 0, 0, 0, 0, true);
     }
 
-    /** Whether this command flies to its own latitude/longitude (NAV_WAYPOINT and friends with a position). */
+    /**
+     * Whether this command flies to its own latitude/longitude (NAV_WAYPOINT and friends with a position).
+     * Latitude and longitude both 0 mean "where the drone is" to ArduCopter for every one of them (QGroundControl
+     * writes TAKEOFF that way), so such an item is not a point of the path.
+     */
     public boolean isPositional() {
-        return (command == CMD_NAV_WAYPOINT || command == CMD_NAV_LOITER_TIME || command == CMD_NAV_TAKEOFF
-                || (command == CMD_NAV_LAND && (latDeg != 0 || lonDeg != 0)));
+        boolean nav = command == CMD_NAV_WAYPOINT || command == CMD_NAV_LOITER_TIME || command == CMD_NAV_TAKEOFF
+                || command == CMD_NAV_LAND;
+        return nav && (latDeg != 0 || lonDeg != 0);
     }
 
     public GeoPoint position() {
