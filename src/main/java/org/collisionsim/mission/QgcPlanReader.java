@@ -26,8 +26,9 @@ import java.util.Map;
  *     are flown as simple items; a complex item without them is refused as unsupported.</li>
  * </ul>
  * {@code mission.plannedHomePosition} is home, not an item. A plan marks no item current, so the mission starts
- * at its first item with a position; the rest of the rules are {@link QgcMissionRules}. The mission is named
- * after the file, without extension.
+ * at its first item with a position; items before it (typically TAKEOFF) are dropped and positional items below
+ * the minimum flight altitude are raised to it, as in {@link QgcWplReader}. The mission is named after the
+ * file, without extension.
  */
 public final class QgcPlanReader implements MissionReader {
 

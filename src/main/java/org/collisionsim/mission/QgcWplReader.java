@@ -9,8 +9,14 @@ import java.util.List;
  * header line, one item per line, fields separated by tabs or spaces:
  * {@code seq current frame command p1 p2 p3 p4 lat lon alt autocontinue}. The first item is home and is not
  * flown. Blank lines are skipped; the order of the lines is the order of the mission ({@code seq} is not
- * checked). The start item, the altitude floor and the dropping of leading commands follow
- * {@link QgcMissionRules}. The mission is named after the file, without extension.
+ * checked). The mission is named after the file, without extension.
+ *
+ * <p>Rules (SPEC §4): the first item marked {@code current = 1} after home is the first one flown, else the
+ * first item; if it has no position, the next item with one is. Items before it are <em>dropped</em>, not
+ * refused: files saved by QGroundControl usually begin with a TAKEOFF at "here", and the simulator takes off by
+ * itself and sets the speed from the speeds file when the test starts, so leading commands would be redundant
+ * or overridden. Positional items below the minimum flight altitude are raised to it; other commands
+ * (DO_CHANGE_SPEED, LOITER_TIME, RTL, LAND, ...) pass through unchanged.
  */
 public final class QgcWplReader implements MissionReader {
 
