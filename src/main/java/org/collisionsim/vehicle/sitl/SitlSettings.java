@@ -1,0 +1,18 @@
+package org.collisionsim.vehicle.sitl;
+
+import java.nio.file.Path;
+import java.time.Duration;
+
+/**
+ * What every SITL process of a run shares.
+ *
+ * @param binary       the arducopter executable
+ * @param defaults     the parameter defaults (SYSID_THISMAV is added per drone)
+ * @param workRoot     the run's output folder: per-drone working folders and logs go there
+ * @param speedup      simulated seconds per wall-clock second ({@code --speedup})
+ * @param startTimeout how long a process may take to listen on its MAVLink port
+ * @param stopGrace    how long a process may take to end after SIGTERM, before SIGKILL
+ */
+record SitlSettings(Path binary, SitlDefaults defaults, Path workRoot, double speedup, Duration startTimeout,
+        Duration stopGrace) {
+}

@@ -1,0 +1,249 @@
+package org.collisionsim.vehicle.sitl;
+
+import java.io.IOException;
+import java.lang.System.Logger.Level;
+import java.math.BigDecimal;
+import java.net.InetSocketAddress;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.function.Consumer;
+import java.util.stream.Stream;
+import org.collisionsim.geo.GeoPoint;
+import org.collisionsim.vehicle.MavEndpoint;
+import org.collisionsim.vehicle.Vehicle;
+
+/**
+ * One drone as an ArduCopter SITL process: {@code arducopter -S -I n --home lat,lon,alt,yaw --model + --speedup S
+ * --defaults <file> -w}, run in its own folder (SITL keeps eeprom.bin, logs/ and terrain/ in its working folder)
+ * with its output in {@code sitl-<id>.log}. It serves MAVLink on TCP 5760+10n and waits for a client there
+ * before it boots.
+ */
+public final class SitlVehicle implements Vehicle {
+
+    private static final System.Logger LOG = System.getLogger(SitlVehicle.class.getName());
+    private static final long POLL_MS = 20;
+
+    private final int droneId;
+    private final GeoPoint home;
+    private final double headingDeg;
+    private final SitlSettings settings;
+    private final SitlInstances instances;
+    private final Consumer<SitlVehicle> onClosed;
+    private final CompletableFuture<String> died = new CompletableFuture<>();
+
+    private volatile boolean closing;
+    private boolean closed;
+    private SitlInstances.Reservation reservation;
+    private Process process;
+    private MavEndpoint endpoint;
+
+    SitlVehicle(int droneId, GeoPoint home, double headingDeg, SitlSettings settings, SitlInstances instances,
+            Consumer<SitlVehicle> onClosed) {
+        if (droneId < 1 || droneId > SitlInstances.MAX_INSTANCE) {
+            throw new IllegalArgumentException("SITL drone ids go from 1 to " + SitlInstances.MAX_INSTANCE
+                    + " (8-bit MAVLink system id): " + droneId);
+        }
+        this.droneId = droneId;
+        this.home = home;
+        this.headingDeg = headingDeg;
+        this.settings = settings;
+        this.instances = instances;
+        this.onClosed = onClosed;
+    }
+
+    @Override
+    public int droneId() {
+        return droneId;
+    }
+
+    /** This drone's SITL working folder. */
+    public Path workDir() {
+        return settings.workRoot().resolve("sitl-" + droneId);
+    }
+
+    /** Where the process's stdout and stderr go. */
+    public Path logFile() {
+        return settings.workRoot().resolve("sitl-" + droneId + ".log");
+    }
+
+    /** Starts the process and returns once it listens on its MAVLink port. */
+    @Override
+    public synchronized void start() throws IOException {
+        if (closing || process != null) {
+            throw new IllegalStateException("drone " + droneId + ": SITL already started or closed");
+        }
+        reservation = instances.reserve();
+        int instance = reservation.instance();
+        try {
+            Files.createDirectories(workDir());
+            Path parm = workDir().resolve("defaults.parm");
+            Files.writeString(parm, settings.defaults().forDrone(droneId), StandardCharsets.UTF_8);
+            process = new ProcessBuilder(command(instance, parm))
+                    .directory(workDir().toFile())
+                    .redirectErrorStream(true)
+                    .redirectOutput(logFile().toFile())
+                    .start();
+        } catch (IOException e) {
+            release();
+            throw new IOException("drone " + droneId + ": cannot start SITL " + settings.binary() + ": "
+                    + e.getMessage(), e);
+        }
+        process.onExit().thenAccept(p -> {
+            if (!closing) {
+                died.complete("SITL of drone " + droneId + " exited with code " + p.exitValue() + " (see "
+                        + logFile() + ")");
+            }
+        });
+        InetSocketAddress address = new InetSocketAddress("127.0.0.1", SitlInstances.mavlinkPort(instance));
+        try {
+            awaitListening(address);
+        } catch (IOException e) {
+            stopProcess();
+            release();
+            throw e;
+        }
+        endpoint = new MavEndpoint.Tcp(address);
+    }
+
+    /** The command line for instance n (package-private so tests can check it without a process). */
+    List<String> command(int instance, Path parm) {
+        double yawDeg = ((headingDeg % 360) + 360) % 360;
+        String homeArg = String.join(",", plain(home.latDeg()), plain(home.lonDeg()), plain(home.altM()),
+                plain(yawDeg));
+        List<String> command = new ArrayList<>();
+        command.add(settings.binary().toString());
+        // Synthetic clock: simulated time advances at the speedup rate, not with the wall clock.
+        command.add("-S");
+        command.add("-I");
+        command.add(Integer.toString(instance));
+        command.add("--home");
+        command.add(homeArg);
+        command.add("--model");
+        command.add("+");
+        command.add("--speedup");
+        command.add(plain(settings.speedup()));
+        command.add("--defaults");
+        command.add(parm.toAbsolutePath().toString());
+        // Wipe eeprom.bin, else parameters saved by an earlier run in this folder would override the defaults.
+        command.add("-w");
+        return command;
+    }
+
+    /** Decimal without exponent (Double.toString would write 1.0E-5) and without trailing zeros. */
+    private static String plain(double value) {
+        return BigDecimal.valueOf(value).stripTrailingZeros().toPlainString();
+    }
+
+    /**
+     * Polls by connecting. SITL 3.5 and 4.x both go back to waiting for a client when one disconnects, so the
+     * probe does not disturb the boot.
+     */
+    private void awaitListening(InetSocketAddress address) throws IOException {
+        long deadline = System.nanoTime() + settings.startTimeout().toNanos();
+        while (true) {
+            if (closing) {
+                throw new IOException("drone " + droneId + ": closed while SITL was starting");
+            }
+            if (!process.isAlive()) {
+                throw new IOException("drone " + droneId + ": SITL exited with code " + process.exitValue()
+                        + " before listening on " + address.getPort() + " (see " + logFile() + ")");
+            }
+            try (Socket socket = new Socket()) {
+                socket.connect(address, (int) POLL_MS * 10);
+                return;
+            } catch (IOException notYet) {
+                if (System.nanoTime() > deadline) {
+                    throw new IOException("drone " + droneId + ": SITL did not listen on TCP " + address.getPort()
+                            + " within " + settings.startTimeout().toSeconds() + " s (see " + logFile() + ")");
+                }
+            }
+            try {
+                process.waitFor(POLL_MS, TimeUnit.MILLISECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IOException("drone " + droneId + ": interrupted while SITL was starting", e);
+            }
+        }
+    }
+
+    @Override
+    public synchronized MavEndpoint endpoint() {
+        if (endpoint == null) {
+            throw new IllegalStateException("drone " + droneId + ": SITL not started");
+        }
+        return endpoint;
+    }
+
+    @Override
+    public CompletableFuture<String> died() {
+        return died;
+    }
+
+    /** Process id while running, for diagnostics and tests. */
+    synchronized ProcessHandle processHandle() {
+        if (process == null) {
+            throw new IllegalStateException("drone " + droneId + ": SITL not started");
+        }
+        return process.toHandle();
+    }
+
+    @Override
+    public void close() {
+        closing = true;
+        synchronized (this) {
+            if (closed) {
+                return;
+            }
+            closed = true;
+            stopProcess();
+            release();
+        }
+        onClosed.accept(this);
+    }
+
+    /** SIGTERM to the process and its descendants, SIGKILL to whatever outlives the grace period. */
+    private void stopProcess() {
+        if (process == null) {
+            return;
+        }
+        // Taken before the parent dies: its orphans would be reparented and no longer found from it.
+        List<ProcessHandle> all = Stream.concat(Stream.of(process.toHandle()), process.descendants()).toList();
+        all.forEach(ProcessHandle::destroy);
+        if (!awaitExit(all)) {
+            all.stream().filter(ProcessHandle::isAlive).forEach(ProcessHandle::destroyForcibly);
+            if (!awaitExit(all)) {
+                LOG.log(Level.WARNING, "drone {0}: SITL process {1} did not stop", droneId, process.pid());
+            }
+        }
+    }
+
+    private boolean awaitExit(List<ProcessHandle> handles) {
+        CompletableFuture<?>[] exits = handles.stream().map(ProcessHandle::onExit).toArray(CompletableFuture[]::new);
+        try {
+            CompletableFuture.allOf(exits).get(settings.stopGrace().toMillis(), TimeUnit.MILLISECONDS);
+            return true;
+        } catch (TimeoutException e) {
+            return false;
+        } catch (ExecutionException e) {
+            return handles.stream().noneMatch(ProcessHandle::isAlive);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return handles.stream().noneMatch(ProcessHandle::isAlive);
+        }
+    }
+
+    private void release() {
+        if (reservation != null) {
+            reservation.close();
+            reservation = null;
+        }
+    }
+}
