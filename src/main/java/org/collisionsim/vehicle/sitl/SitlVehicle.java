@@ -11,11 +11,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.TimeoutException;
 import java.util.function.Consumer;
-import java.util.stream.Stream;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.vehicle.MavEndpoint;
 import org.collisionsim.vehicle.Vehicle;
@@ -209,34 +206,9 @@ public final class SitlVehicle implements Vehicle {
         onClosed.accept(this);
     }
 
-    /** SIGTERM to the process and its descendants, SIGKILL to whatever outlives the grace period. */
     private void stopProcess() {
-        if (process == null) {
-            return;
-        }
-        // Taken before the parent dies: its orphans would be reparented and no longer found from it.
-        List<ProcessHandle> all = Stream.concat(Stream.of(process.toHandle()), process.descendants()).toList();
-        all.forEach(ProcessHandle::destroy);
-        if (!awaitExit(all)) {
-            all.stream().filter(ProcessHandle::isAlive).forEach(ProcessHandle::destroyForcibly);
-            if (!awaitExit(all)) {
-                LOG.log(Level.WARNING, "drone {0}: SITL process {1} did not stop", droneId, process.pid());
-            }
-        }
-    }
-
-    private boolean awaitExit(List<ProcessHandle> handles) {
-        CompletableFuture<?>[] exits = handles.stream().map(ProcessHandle::onExit).toArray(CompletableFuture[]::new);
-        try {
-            CompletableFuture.allOf(exits).get(settings.stopGrace().toMillis(), TimeUnit.MILLISECONDS);
-            return true;
-        } catch (TimeoutException e) {
-            return false;
-        } catch (ExecutionException e) {
-            return handles.stream().noneMatch(ProcessHandle::isAlive);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return handles.stream().noneMatch(ProcessHandle::isAlive);
+        if (process != null && !ProcessTree.stop(process, settings.stopGrace())) {
+            LOG.log(Level.WARNING, "drone {0}: SITL process {1} did not stop", droneId, process.pid());
         }
     }
 
