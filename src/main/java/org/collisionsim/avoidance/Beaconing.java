@@ -1,0 +1,71 @@
+package org.collisionsim.avoidance;
+
+import org.collisionsim.clock.SimScheduler;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.net.InetSocketAddress;
+import java.nio.ByteBuffer;
+import java.nio.channels.DatagramChannel;
+import java.time.Duration;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.atomic.AtomicLong;
+
+/** Beaconing x (SPEC §2): every beacon period, sends this drone's next beacon by UDP to the Broker. */
+public final class Beaconing implements AutoCloseable {
+
+    private final DatagramChannel channel;
+    private final BeaconPlanner planner;
+    private final SimScheduler scheduler;
+    private final ByteBuffer buffer = ByteBuffer.allocateDirect(BeaconCodec.MAX_BYTES);
+    private final AtomicLong sent = new AtomicLong();
+    private volatile ScheduledFuture<?> task;
+
+    private Beaconing(DatagramChannel channel, BeaconPlanner planner, SimScheduler scheduler) {
+        this.channel = channel;
+        this.planner = planner;
+        this.scheduler = scheduler;
+    }
+
+    public static Beaconing start(BeaconPlanner planner, SimScheduler scheduler, Duration period,
+                                  InetSocketAddress broker) throws IOException {
+        DatagramChannel channel = DatagramChannel.open();
+        try {
+            channel.connect(broker);
+        } catch (IOException e) {
+            channel.close();
+            throw new IOException("cannot reach the broker at " + broker + ": " + e.getMessage(), e);
+        }
+        Beaconing b = new Beaconing(channel, planner, scheduler);
+        b.task = scheduler.every(period, b::sendOne);
+        return b;
+    }
+
+    public static Beaconing start(BeaconPlanner planner, SimScheduler scheduler, ProtocolConfig config,
+                                  InetSocketAddress broker) throws IOException {
+        return start(planner, scheduler, config.beaconPeriod(), broker);
+    }
+
+    public long sent() {
+        return sent.get();
+    }
+
+    private void sendOne() {
+        BeaconCodec.encode(planner.next(scheduler.clock().nanos()), buffer);
+        try {
+            channel.write(buffer);
+        } catch (IOException e) {
+            // The scheduler logs it and keeps the period: one lost beacon, as on a real radio.
+            throw new UncheckedIOException("beacon not sent: " + e.getMessage(), e);
+        }
+        sent.incrementAndGet();
+    }
+
+    @Override
+    public void close() throws IOException {
+        if (task != null) {
+            task.cancel(false);
+        }
+        channel.close();
+    }
+}
