@@ -35,7 +35,8 @@ public final class BeaconPlanner {
     public Beacon next(long nowNanos) {
         if (sinceRenewal == 0) {
             OwnFix fix = source.fix();
-            points = points(fix, source.state(), source.remainingWaypoints(), source.safePoint());
+            // Immutable once, so the beacons in between share it without copying.
+            points = List.copyOf(points(fix, source.state(), source.remainingWaypoints(), source.safePoint()));
             pointsFixNanos = fix.fixNanos();
             speedMps = (float) fix.speedMps();
             eventCount = (short) source.eventCount();
