@@ -6,6 +6,7 @@ import org.collisionsim.geo.UtmPoint;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.net.InetSocketAddress;
+import java.net.StandardSocketOptions;
 import java.nio.ByteBuffer;
 import java.nio.channels.ClosedChannelException;
 import java.nio.channels.DatagramChannel;
@@ -50,6 +51,8 @@ public final class Broker implements AutoCloseable {
                                Consumer<List<CollisionCheck.Collision>> onCollision) throws IOException {
         DatagramChannel channel = DatagramChannel.open();
         try {
+            // Room for a burst of a thousand drones' beacons (the OS may cap it lower).
+            channel.setOption(StandardSocketOptions.SO_RCVBUF, 4 << 20);
             channel.bind(address);
         } catch (IOException e) {
             channel.close();

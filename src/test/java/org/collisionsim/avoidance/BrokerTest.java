@@ -125,6 +125,8 @@ class BrokerTest {
     void malformedDatagramsAreCountedAndGoodOnesKeepFlowing() throws IOException {
         Broker broker = broker(new Unrestricted(), Map.of(), new CopyOnWriteArrayList<>());
         beaconing(2, at(30), broker);
+        // Drone 2 must be known before drone 1's only beacon, or nobody is there to receive it.
+        await("drone 2 known", () -> broker.exchange().stats().beacons() > 0);
         try (DatagramChannel junk = DatagramChannel.open()) {
             junk.connect(broker.address());
             Beacon good = new Beacon((short) 1, (short) 0, 0, ProtocolState.NORMAL, (short) -1, 0f, 0,

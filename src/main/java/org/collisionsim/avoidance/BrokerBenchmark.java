@@ -1,0 +1,130 @@
+package org.collisionsim.avoidance;
+
+import org.collisionsim.clock.ScaledClock;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.link.LinkModel;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.net.InetSocketAddress;
+import java.nio.ByteBuffer;
+import java.nio.channels.ClosedChannelException;
+import java.nio.channels.DatagramChannel;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.SplittableRandom;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * Load test of the Broker ({@code bench broker --drones N}): N drones flying straight at 10 m/s in random
+ * directions over a square area, each sending a full beacon (the default 50 points) every beacon period over real
+ * loopback UDP, their sends spread over the period as independent Beaconings would be. Reports what the Broker
+ * handled and what it cost.
+ */
+public final class BrokerBenchmark {
+
+    /**
+     * @param beaconsSent        datagrams the drones sent
+     * @param beaconsHandled     beacons the Broker decoded and broadcast (the rest were dropped by the OS)
+     * @param beaconsPerSecond   handled per wall second
+     * @param decisionsPerSecond link decisions per wall second
+     * @param deliveredFraction  delivered / decisions
+     * @param processCpuPercent  CPU of the whole process (senders included), percent of one core
+     * @param brokerCpuPercent   CPU of the Broker's receive thread alone, percent of one core
+     */
+    public record Result(int drones, Duration wall, long beaconsSent, long beaconsHandled, double beaconsPerSecond,
+                         double decisionsPerSecond, double deliveredFraction, double processCpuPercent,
+                         double brokerCpuPercent) {
+    }
+
+    private static final int SLICES = 20; // send ticks per beacon period
+    private static final double SPEED_MPS = 10;
+
+    private final int drones;
+    private final double areaM;
+    private final LinkModel link;
+    private final ProtocolConfig config;
+    private final long seed;
+
+    public BrokerBenchmark(int drones, double areaM, LinkModel link, ProtocolConfig config, long seed) {
+        if (drones < 1 || drones > Short.MAX_VALUE) {
+            throw new IllegalArgumentException("drones must be in [1, " + Short.MAX_VALUE + "], got " + drones);
+        }
+        this.drones = drones;
+        this.areaM = areaM;
+        this.link = link;
+        this.config = config;
+        this.seed = seed;
+    }
+
+    public Result run(Duration wall) throws IOException, InterruptedException {
+        SplittableRandom rng = new SplittableRandom(seed);
+        double[][] drone = new double[drones][4]; // x, y, heading, speed
+        for (double[] d : drone) {
+            d[0] = 500_000 + rng.nextDouble(areaM);
+            d[1] = 4_400_000 + rng.nextDouble(areaM);
+            d[2] = rng.nextDouble(2 * Math.PI);
+            d[3] = SPEED_MPS;
+        }
+        BeaconExchange exchange = new BeaconExchange(link, config.beaconExpiration(), rng.split());
+        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+        com.sun.management.OperatingSystemMXBean os =
+                (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
+        AtomicLong sent = new AtomicLong();
+        try (SimScheduler scheduler = new SimScheduler(new ScaledClock(1), "bench-beaconing", 1);
+             Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler,
+                     config.collisionCheckPeriod(), CollisionCheck.of(config), Map::of, c -> { });
+             DatagramChannel out = DatagramChannel.open()) {
+            out.connect(broker.address());
+            ByteBuffer buffer = ByteBuffer.allocateDirect(BeaconCodec.MAX_BYTES);
+            AtomicInteger tick = new AtomicInteger();
+            int[] seq = new int[drones];
+            double hopS = config.hop().toNanos() / 1e9;
+            Duration slicePeriod = config.beaconPeriod().dividedBy(SLICES);
+            long cpu0 = os.getProcessCpuTime();
+            long brokerCpu0 = threads.getThreadCpuTime(broker.receiveThreadId());
+            long wall0 = System.nanoTime();
+            ScheduledFuture<?> sending = scheduler.every(slicePeriod, () -> {
+                int slice = tick.getAndIncrement() % SLICES;
+                for (int i = slice; i < drones; i += SLICES) {
+                    double[] d = drone[i];
+                    double step = d[3] * config.beaconPeriod().toNanos() / 1e9;
+                    d[0] += step * Math.cos(d[2]);
+                    d[1] += step * Math.sin(d[2]);
+                    List<Beacon.BeaconPoint> points = new ArrayList<>(config.maxPoints());
+                    for (int k = 0; k < config.maxPoints(); k++) {
+                        double ahead = d[3] * hopS * k;
+                        points.add(new Beacon.BeaconPoint((float) (d[0] + ahead * Math.cos(d[2])),
+                                (float) (d[1] + ahead * Math.sin(d[2])), 20f));
+                    }
+                    BeaconCodec.encode(new Beacon((short) i, (short) 0, seq[i]++, ProtocolState.NORMAL, (short) -1,
+                            (float) d[3], 1_000_000L, points), buffer);
+                    try {
+                        out.write(buffer);
+                        sent.incrementAndGet();
+                    } catch (ClosedChannelException e) {
+                        return; // the run is over
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                }
+            });
+            Thread.sleep(wall.toMillis());
+            sending.cancel(false);
+            double wallS = (System.nanoTime() - wall0) / 1e9;
+            double cpuS = (os.getProcessCpuTime() - cpu0) / 1e9;
+            double brokerCpuS = (threads.getThreadCpuTime(broker.receiveThreadId()) - brokerCpu0) / 1e9;
+            BeaconExchange.Stats s = exchange.stats();
+            return new Result(drones, Duration.ofNanos((long) (wallS * 1e9)), sent.get(), s.beacons(),
+                    s.beacons() / wallS, s.decisions() / wallS,
+                    s.decisions() == 0 ? 0 : s.delivered() / (double) s.decisions(),
+                    100 * cpuS / wallS, 100 * brokerCpuS / wallS);
+        }
+    }
+}
