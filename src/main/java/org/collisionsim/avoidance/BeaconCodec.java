@@ -51,7 +51,7 @@ public final class BeaconCodec {
 
     /**
      * The beacon in {@code in} from its position to its limit, or empty if the datagram is short, truncated,
-     * has a point count outside [0, 120], trailing bytes or an unknown mode.
+     * has a point count outside [0, 120], trailing bytes or an unknown mode. Leaves {@code in}'s position as it was.
      */
     public static Optional<Beacon> decode(ByteBuffer in) {
         ByteBuffer b = in.slice().order(ByteOrder.BIG_ENDIAN);

@@ -82,7 +82,7 @@ public final class BeaconPlanner {
                     return out;
                 }
                 int horizonPoints = (int) (config.beaconHorizon().toNanos() / config.hop().toNanos());
-                return along(here, remaining, fix.speedMps() * hopSeconds(), Math.min(max, horizonPoints), out);
+                return along(here, remaining, fix.speedMps() * hopSeconds(), Math.max(1, Math.min(max, horizonPoints)), out);
         }
     }
 

@@ -114,6 +114,9 @@ public final class ProtocolConfigLoader {
         }
         switch (key.kind()) {
             case HOST:
+                if (new InetSocketAddress(raw, 0).isUnresolved()) {
+                    throw new InputException(file, line, key.name() + ": unknown host '" + raw + "'");
+                }
                 return raw;
             case METRES:
                 double d;

@@ -78,6 +78,7 @@ class ProtocolConfigLoaderTest {
             "beacon.maxPoints = 121            | beacon.maxPoints: must be in [1, 120]",
             "broker.port = 70000               | broker.port: must be in [0, 65535]",
             "beacon.periodMS = 200             | unknown key 'beacon.periodMS'",
+            "broker.address = no.such.host.invalid | broker.address: unknown host 'no.such.host.invalid'",
             "just some words                   | expected key = value"})
     void badLinesNameFileLineAndKey(String line, String message) throws IOException {
         Path file = write("# header\nrisk.altitudeM = 40\n" + line + "\n");
