@@ -1,7 +1,6 @@
 package org.collisionsim.avoidance;
 
 import org.collisionsim.clock.SimScheduler;
-import org.collisionsim.geo.UtmPoint;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -10,18 +9,14 @@ import java.net.StandardSocketOptions;
 import java.nio.ByteBuffer;
 import java.nio.channels.ClosedChannelException;
 import java.nio.channels.DatagramChannel;
-import java.time.Duration;
-import java.util.List;
-import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.ScheduledFuture;
-import java.util.function.Consumer;
-import java.util.function.Supplier;
 
 /**
- * The Broker (SPEC §2): one UDP socket where every drone's Beaconing sends, one receive thread that decodes and
- * feeds the {@link BeaconExchange}, and a periodic {@link CollisionCheck} on the drones' current positions.
- * A datagram that does not decode is counted and skipped; it never stops or slows the others.
+ * The Broker (SPEC §2): one UDP socket where every drone's Beaconing sends (the simulated broadcast), one receive
+ * thread that decodes and feeds the {@link BeaconExchange}, which applies the link model per receiver. A datagram
+ * that does not decode is counted and skipped; it never stops or slows the others. The Broker role's check for
+ * actual collisions is {@link CollisionCheck}, scheduled by the experiment, because runs without the protocol need
+ * it too.
  */
 public final class Broker implements AutoCloseable {
 
@@ -29,26 +24,18 @@ public final class Broker implements AutoCloseable {
     private final BeaconExchange exchange;
     private final SimScheduler scheduler;
     private final Thread receiver;
-    private final ScheduledFuture<?> collisionTask;
 
-    private Broker(DatagramChannel channel, BeaconExchange exchange, SimScheduler scheduler,
-                   ScheduledFuture<?> collisionTask) {
+    private Broker(DatagramChannel channel, BeaconExchange exchange, SimScheduler scheduler) {
         this.channel = channel;
         this.exchange = exchange;
         this.scheduler = scheduler;
-        this.collisionTask = collisionTask;
         this.receiver = new Thread(this::receiveLoop, "broker-receive");
         this.receiver.setDaemon(true);
     }
 
-    /**
-     * Binds {@code address} (port 0 for an ephemeral one), starts receiving, and every {@code checkPeriod} checks
-     * the positions from {@code positions}, calling {@code onCollision} (on the scheduler's thread) with the pairs in
-     * collision whenever there are any.
-     */
-    public static Broker start(InetSocketAddress address, BeaconExchange exchange, SimScheduler scheduler,
-                               Duration checkPeriod, CollisionCheck check, Supplier<Map<Integer, UtmPoint>> positions,
-                               Consumer<List<CollisionCheck.Collision>> onCollision) throws IOException {
+    /** Binds {@code address} (port 0 for an ephemeral one) and starts receiving. */
+    public static Broker start(InetSocketAddress address, BeaconExchange exchange, SimScheduler scheduler)
+            throws IOException {
         DatagramChannel channel = DatagramChannel.open();
         try {
             // Room for a burst of a thousand drones' beacons (the OS may cap it lower).
@@ -58,25 +45,10 @@ public final class Broker implements AutoCloseable {
             channel.close();
             throw new IOException("broker cannot bind " + address + ": " + e.getMessage(), e);
         }
-        ScheduledFuture<?> task = scheduler.every(checkPeriod, () -> {
-            List<CollisionCheck.Collision> found = check.check(positions.get(), scheduler.clock().nanos());
-            if (!found.isEmpty()) {
-                onCollision.accept(found);
-            }
-        });
-        Broker broker = new Broker(channel, exchange, scheduler, task);
+        Broker broker = new Broker(channel, exchange, scheduler);
         broker.receiver.start();
         return broker;
     }
-
-    /** With the address, check period and thresholds of {@code config}. */
-    public static Broker start(ProtocolConfig config, BeaconExchange exchange, SimScheduler scheduler,
-                               CollisionCheck check, Supplier<Map<Integer, UtmPoint>> positions,
-                               Consumer<List<CollisionCheck.Collision>> onCollision) throws IOException {
-        return start(config.brokerAddress(), exchange, scheduler, config.collisionCheckPeriod(), check, positions,
-                onCollision);
-    }
-
     /** Where the Beaconings must send (the bound port when started on port 0). */
     public InetSocketAddress address() {
         try {
@@ -118,10 +90,9 @@ public final class Broker implements AutoCloseable {
         }
     }
 
-    /** Stops the collision check, then the socket (which ends the receive thread). */
+    /** Closes the socket, which ends the receive thread. */
     @Override
     public void close() throws IOException {
-        collisionTask.cancel(false);
         channel.close();
         try {
             receiver.join(2000);

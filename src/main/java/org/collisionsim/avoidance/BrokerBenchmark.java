@@ -78,8 +78,7 @@ public final class BrokerBenchmark {
                 (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
         AtomicLong sent = new AtomicLong();
         try (SimScheduler scheduler = new SimScheduler(new ScaledClock(1), "bench-beaconing", 1);
-             Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler,
-                     config.collisionCheckPeriod(), CollisionCheck.of(config), Map::of, c -> { });
+             Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler);
              DatagramChannel out = DatagramChannel.open()) {
             out.connect(broker.address());
             ByteBuffer buffer = ByteBuffer.allocateDirect(BeaconCodec.MAX_BYTES);

@@ -57,11 +57,9 @@ class BrokerTest {
         };
     }
 
-    private Broker broker(LinkModel link, Map<Integer, UtmPoint> positions, List<List<CollisionCheck.Collision>> seen)
-            throws IOException {
+    private Broker broker(LinkModel link) throws IOException {
         BeaconExchange exchange = new BeaconExchange(link, Duration.ofSeconds(10), new SplittableRandom(3));
-        Broker b = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler, PERIOD,
-                new CollisionCheck(5, 20), () -> positions, seen::add);
+        Broker b = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler);
         open.add(b);
         return b;
     }
@@ -83,7 +81,7 @@ class BrokerTest {
 
     @Test
     void dronesHearEachOtherThroughTheBroker() throws IOException {
-        Broker broker = broker(new Unrestricted(), Map.of(), new CopyOnWriteArrayList<>());
+        Broker broker = broker(new Unrestricted());
         Beaconing one = beaconing(1, at(0), broker);
         beaconing(2, at(50), broker);
         await("both drones heard", () -> broker.exchange().beaconsFor(1, clock.nanos()).containsKey(2)
@@ -99,7 +97,7 @@ class BrokerTest {
 
     @Test
     void theLinkModelDropsBeaconsOutOfRange() throws IOException {
-        Broker broker = broker(new FixedRange(100), Map.of(), new CopyOnWriteArrayList<>());
+        Broker broker = broker(new FixedRange(100));
         beaconing(1, at(0), broker);
         beaconing(2, at(500), broker);
         beaconing(3, at(60), broker);
@@ -111,7 +109,7 @@ class BrokerTest {
 
     @Test
     void beaconsOfADroneThatFellSilentExpire() throws Exception {
-        Broker broker = broker(new Unrestricted(), Map.of(), new CopyOnWriteArrayList<>());
+        Broker broker = broker(new Unrestricted());
         Beaconing one = beaconing(1, at(0), broker);
         beaconing(2, at(30), broker);
         await("drone 2 hears drone 1", () -> broker.exchange().beaconsFor(2, clock.nanos()).containsKey(1));
@@ -123,7 +121,7 @@ class BrokerTest {
 
     @Test
     void malformedDatagramsAreCountedAndGoodOnesKeepFlowing() throws IOException {
-        Broker broker = broker(new Unrestricted(), Map.of(), new CopyOnWriteArrayList<>());
+        Broker broker = broker(new Unrestricted());
         beaconing(2, at(30), broker);
         // Drone 2 must be known before drone 1's only beacon, or nobody is there to receive it.
         await("drone 2 known", () -> broker.exchange().stats().beacons() > 0);
@@ -145,16 +143,5 @@ class BrokerTest {
         await("the good beacon delivered", () -> broker.exchange().beaconsFor(2, clock.nanos()).containsKey(1));
         long before = broker.exchange().stats().beacons();
         await("beaconing goes on", () -> broker.exchange().stats().beacons() > before + 3);
-    }
-
-    @Test
-    void collisionsOnTelemetryPositionsReachTheListener() throws IOException {
-        List<List<CollisionCheck.Collision>> seen = new CopyOnWriteArrayList<>();
-        broker(new Unrestricted(), Map.of(1, at(0), 2, at(3), 3, at(400)), seen);
-        await("a collision reported", () -> !seen.isEmpty());
-        assertThat(seen.get(0)).singleElement().satisfies(c -> {
-            assertThat(c.droneA()).isEqualTo(1);
-            assertThat(c.droneB()).isEqualTo(2);
-        });
     }
 }
