@@ -1,0 +1,441 @@
+package org.collisionsim.mavlink;
+
+import io.dronefleet.mavlink.MavlinkMessage;
+import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
+import io.dronefleet.mavlink.common.GlobalPositionInt;
+import io.dronefleet.mavlink.common.MavParamType;
+import io.dronefleet.mavlink.common.MissionAck;
+import io.dronefleet.mavlink.common.MissionClearAll;
+import io.dronefleet.mavlink.common.MissionCurrent;
+import io.dronefleet.mavlink.common.MissionItemReached;
+import io.dronefleet.mavlink.common.MissionSetCurrent;
+import io.dronefleet.mavlink.common.ParamSet;
+import io.dronefleet.mavlink.common.ParamValue;
+import io.dronefleet.mavlink.common.RcChannelsOverride;
+import io.dronefleet.mavlink.common.RequestDataStream;
+import io.dronefleet.mavlink.common.Statustext;
+import io.dronefleet.mavlink.minimal.Heartbeat;
+import io.dronefleet.mavlink.minimal.MavAutopilot;
+import io.dronefleet.mavlink.minimal.MavState;
+import io.dronefleet.mavlink.minimal.MavType;
+import java.util.List;
+import java.util.Queue;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.Consumer;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.geo.GeoPoint;
+import org.collisionsim.mission.MissionItem;
+
+/**
+ * One drone as the controller sees it: its telemetry snapshot and its services (action, mission). Orders may be
+ * requested from any thread; they are executed, and their futures completed, on the MAVLink I/O thread, which
+ * alone calls the package-private {@link #receive} and {@link #tick}.
+ */
+public final class Drone {
+
+    private static final int STREAM_ALL = 0;
+    private static final int EKF_POS_HORIZ_ABS = 16;
+    private static final int EKF_CONST_POS_MODE = 128;
+    private static final int MODE_FLAG_SAFETY_ARMED = 128;
+    private static final int RC_THROTTLE_MID = 1500;
+    private static final long OVERRIDE_PERIOD_NANOS = 500_000_000L;
+    private static final long GCS_HEARTBEAT_PERIOD_NANOS = 1_000_000_000L;
+    private static final long STREAM_RETRY_NANOS = 3_000_000_000L;
+
+    private final int id;
+    private final SimClock clock;
+    private final MavControllerConfig config;
+    private final Consumer<byte[]> transport;
+    private final MavCodec codec = new MavCodec();
+    private final CommandTracker tracker;
+    private final Queue<Order<?>> requested = new ConcurrentLinkedQueue<>();
+    private final List<DroneListener> listeners = new CopyOnWriteArrayList<>();
+    private final Link link = new Link();
+
+    private volatile DroneState state = new DroneState(new GeoPoint(0, 0, 0), 0, 0, 0, 0, 0, CopterMode.UNKNOWN,
+            false, false, -1, -1, -1);
+    private volatile boolean online;
+    private volatile boolean overrideActive;
+    private volatile String lastStatusText = "";
+    private int targetSystem = 1;
+    private int targetComponent = 1;
+    private boolean missionIntPreferred = true;
+    private long lastPacketNanos = -1;
+    private long streamRequestNanos = -1;
+    private long lastOverrideNanos = Long.MIN_VALUE;
+    private long lastGcsHeartbeatNanos = Long.MIN_VALUE;
+
+    /** @param transport writes one encoded frame to the drone (called on the I/O thread) */
+    Drone(int id, SimClock clock, MavControllerConfig config, Consumer<byte[]> transport) {
+        this.id = id;
+        this.clock = clock;
+        this.config = config;
+        this.transport = transport;
+        this.tracker = new CommandTracker(clock, config.commandTimeout(), config.retries());
+    }
+
+    public int id() {
+        return id;
+    }
+
+    public DroneState state() {
+        return state;
+    }
+
+    /** A HEARTBEAT has been received from this drone. */
+    public boolean online() {
+        return online;
+    }
+
+    /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
+    public String lastStatusText() {
+        return lastStatusText;
+    }
+
+    public void addListener(DroneListener listener) {
+        listeners.add(listener);
+    }
+
+    // ---------------------------------------------------------------- orders
+
+    public CompletableFuture<CommandResult> setParam(String name, float value) {
+        return submit(new ReplyOrder("param " + name, l -> ParamSet.builder()
+                .targetSystem(l.targetSystem())
+                .targetComponent(l.targetComponent())
+                .paramId(name)
+                .paramValue(value)
+                .paramType(MavParamType.MAV_PARAM_TYPE_REAL32)
+                .build(),
+                m -> m instanceof ParamValue pv && pv.paramId().trim().equals(name)
+                        ? (sameFloat(pv.paramValue(), value) ? CommandResult.OK : CommandResult.FAILED)
+                        : null));
+    }
+
+    public CompletableFuture<CommandResult> setMode(CopterMode mode) {
+        return submit(new ModeOrder(mode));
+    }
+
+    /** Arms; a refusal (pre-arm checks) is retried during the configured window and then logged with its reason. */
+    public CompletableFuture<CommandResult> arm() {
+        CompletableFuture<CommandResult> f = submit(new CommandOrder("arm", CommandOrder.CMD_COMPONENT_ARM_DISARM,
+                config.armRetryWindow().toNanos(), 1));
+        return f.whenComplete((r, e) -> {
+            if (r != null && !r.ok()) {
+                System.err.println("warning: drone " + id + " refused to arm (" + r + "): " + lastStatusText);
+            }
+        });
+    }
+
+    public CompletableFuture<CommandResult> takeOff(double altitudeM) {
+        return submit(new CommandOrder("take-off", CommandOrder.CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, (float) altitudeM));
+    }
+
+    /** DO_CHANGE_SPEED: ground speed (type 1), throttle unchanged (-1). */
+    public CompletableFuture<CommandResult> setSpeed(double speedMps) {
+        return submit(new CommandOrder("speed", CommandOrder.CMD_DO_CHANGE_SPEED, 1, (float) speedMps, -1));
+    }
+
+    public CompletableFuture<CommandResult> setCurrentWaypoint(int seq) {
+        return submit(new ReplyOrder("current waypoint " + seq, l -> MissionSetCurrent.builder()
+                .targetSystem(l.targetSystem())
+                .targetComponent(l.targetComponent())
+                .seq(seq)
+                .build(),
+                m -> m instanceof MissionCurrent mc && mc.seq() == seq ? CommandResult.OK : null));
+    }
+
+    /**
+     * Throttle stick to the middle (RC_CHANNELS_OVERRIDE, no answer), re-sent every 0.5 s of simulated time until
+     * {@link #releaseControl()}: ArduCopter's override times out, and LOITER without throttle descends.
+     */
+    public CompletableFuture<CommandResult> takeControl() {
+        overrideActive = true;
+        return submit(ReplyOrder.unanswered("take control", l -> rcOverride(RC_THROTTLE_MID)));
+    }
+
+    public CompletableFuture<CommandResult> releaseControl() {
+        overrideActive = false;
+        return submit(ReplyOrder.unanswered("release control", l -> rcOverride(0)));
+    }
+
+    /** Guided go-to (the drone must be in GUIDED): MISSION_ITEM with current = 2, answered by MISSION_ACK. */
+    public CompletableFuture<CommandResult> moveTo(GeoPoint targetRelAlt) {
+        MissionItem item = MissionItem.waypoint(targetRelAlt);
+        return submit(new ReplyOrder("move to " + targetRelAlt,
+                l -> MissionMessages.toItem(item, 0, MissionMessages.CURRENT_GUIDED_GOTO, l), Drone::missionAck));
+    }
+
+    public CompletableFuture<CommandResult> clearMission() {
+        return submit(new ReplyOrder("clear mission", l -> MissionClearAll.builder()
+                .targetSystem(l.targetSystem())
+                .targetComponent(l.targetComponent())
+                .build(), Drone::missionAck));
+    }
+
+    /** @param items seq 0 (home) first */
+    public CompletableFuture<CommandResult> uploadMission(List<MissionItem> items) {
+        return submit(new MissionUploadOrder(items));
+    }
+
+    public CompletableFuture<MissionDownload> downloadMission() {
+        return submit(new MissionDownloadOrder());
+    }
+
+    public CompletableFuture<CommandResult> land() {
+        return setMode(CopterMode.LAND);
+    }
+
+    // ---------------------------------------------------------------- composites (SPEC §5)
+
+    /**
+     * Setup: BATT_CAPACITY, clear, upload, then read back and compare (seq 0 is left out: the drone puts its own
+     * home there).
+     */
+    public CompletableFuture<CommandResult> setup(List<MissionItem> upload, float battCapacityMah) {
+        return setParam("BATT_CAPACITY", battCapacityMah)
+                .thenCompose(r -> r.ok() ? clearMission() : done(r))
+                .thenCompose(r -> r.ok() ? uploadMission(upload) : done(r))
+                .thenCompose(r -> r.ok() ? downloadMission().thenApply(d -> compare(upload, d)) : done(r));
+    }
+
+    public CompletableFuture<CommandResult> takeOffSequence(double altitudeM) {
+        return setMode(CopterMode.GUIDED)
+                .thenCompose(r -> r.ok() ? arm() : done(r))
+                .thenCompose(r -> r.ok() ? takeOff(altitudeM) : done(r));
+    }
+
+    public CompletableFuture<CommandResult> startMission(double speedMps, int firstSeq) {
+        return setSpeed(speedMps)
+                .thenCompose(r -> r.ok() ? setCurrentWaypoint(firstSeq) : done(r))
+                .thenCompose(r -> r.ok() ? setMode(CopterMode.AUTO) : done(r));
+    }
+
+    public CompletableFuture<CommandResult> stop() {
+        return takeControl().thenCompose(r -> r.ok() ? setMode(CopterMode.LOITER) : done(r));
+    }
+
+    private static CompletableFuture<CommandResult> done(CommandResult r) {
+        return CompletableFuture.completedFuture(r);
+    }
+
+    private CommandResult compare(List<MissionItem> sent, MissionDownload read) {
+        if (!read.result().ok()) {
+            return read.result();
+        }
+        if (read.items().size() != sent.size()) {
+            System.err.println("warning: drone " + id + " holds " + read.items().size() + " mission items, "
+                    + sent.size() + " were sent");
+            return CommandResult.FAILED;
+        }
+        for (int seq = 1; seq < sent.size(); seq++) {
+            if (!MissionMessages.sameItem(sent.get(seq), read.items().get(seq))) {
+                System.err.println("warning: drone " + id + " mission item " + seq + " reads back as "
+                        + read.items().get(seq) + ", sent " + sent.get(seq));
+                return CommandResult.FAILED;
+            }
+        }
+        return CommandResult.OK;
+    }
+
+    private <T> CompletableFuture<T> submit(Order<T> order) {
+        requested.add(order);
+        return order.future;
+    }
+
+    private static CommandResult missionAck(Object m) {
+        return m instanceof MissionAck ack ? MavResults.fromMissionResult(ack.type().value()) : null;
+    }
+
+    private static boolean sameFloat(float a, float b) {
+        return Math.abs(a - b) <= 1e-6 * Math.max(1, Math.abs(b));
+    }
+
+    private RcChannelsOverride rcOverride(int throttle) {
+        // 0 on the other channels gives them back to the (absent) radio
+        return RcChannelsOverride.builder()
+                .targetSystem(targetSystem)
+                .targetComponent(targetComponent)
+                .chan3Raw(throttle)
+                .build();
+    }
+
+    // ---------------------------------------------------------------- I/O thread
+
+    /** Bytes from the drone (a datagram or a TCP read). */
+    void receive(byte[] data, int off, int count) {
+        for (MavlinkMessage<?> message : codec.decode(data, off, count)) {
+            if (online && message.getOriginSystemId() != targetSystem) {
+                continue; // another vehicle on a shared link
+            }
+            Object payload = message.getPayload();
+            if (payload instanceof Heartbeat hb && hb.autopilot().entry() != MavAutopilot.MAV_AUTOPILOT_INVALID
+                    && !online) {
+                targetSystem = message.getOriginSystemId();
+                targetComponent = message.getOriginComponentId();
+            }
+            lastPacketNanos = clock.nanos();
+            handleTelemetry(payload);
+            drainRequests();
+            tracker.onPacket(payload, link);
+        }
+    }
+
+    /** Periodic work: timeouts, repeated RC override, ground-station heartbeat, stream re-requests, link loss. */
+    void tick() {
+        drainRequests();
+        long now = clock.nanos();
+        tracker.tick(link);
+        if (!online) {
+            return;
+        }
+        if (overrideActive && now - lastOverrideNanos >= OVERRIDE_PERIOD_NANOS) {
+            lastOverrideNanos = now;
+            link.send(rcOverride(RC_THROTTLE_MID));
+        }
+        if (now - lastGcsHeartbeatNanos >= GCS_HEARTBEAT_PERIOD_NANOS) {
+            lastGcsHeartbeatNanos = now;
+            link.send(Heartbeat.builder()
+                    .type(MavType.MAV_TYPE_GCS)
+                    .autopilot(MavAutopilot.MAV_AUTOPILOT_INVALID)
+                    .systemStatus(MavState.MAV_STATE_ACTIVE)
+                    .mavlinkVersion(3)
+                    .build());
+        }
+        if (!state.hasPosition() && now - streamRequestNanos >= STREAM_RETRY_NANOS) {
+            requestStreams();
+        }
+        if (now - lastPacketNanos > config.linkTimeout().toNanos() && !tracker.idle()) {
+            tracker.failAll(CommandResult.LINK_LOST);
+        }
+    }
+
+    /** The connection is gone (TCP closed, controller closing): every pending order fails. */
+    void linkLost() {
+        drainRequests();
+        tracker.failAll(CommandResult.LINK_LOST);
+    }
+
+    long framesReceived() {
+        return codec.received();
+    }
+
+    long framesSent() {
+        return codec.sent();
+    }
+
+    long framesDropped() {
+        return codec.dropped();
+    }
+
+    private void drainRequests() {
+        for (Order<?> o; (o = requested.poll()) != null; ) {
+            tracker.submit(o);
+        }
+    }
+
+    private void requestStreams() {
+        streamRequestNanos = clock.nanos();
+        link.send(RequestDataStream.builder()
+                .targetSystem(targetSystem)
+                .targetComponent(targetComponent)
+                .reqStreamId(STREAM_ALL)
+                .reqMessageRate(config.streamRateHz())
+                .startStop(1)
+                .build());
+    }
+
+    private void handleTelemetry(Object payload) {
+        DroneState s = state;
+        DroneState next = s;
+        if (payload instanceof Heartbeat hb) {
+            if (hb.autopilot().entry() == MavAutopilot.MAV_AUTOPILOT_INVALID) {
+                return; // another ground station
+            }
+            boolean armed = (hb.baseMode().value() & MODE_FLAG_SAFETY_ARMED) != 0;
+            next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
+                    s.velocityDownMps(), s.headingDeg(), CopterMode.of(hb.customMode()), armed, s.gpsReady(),
+                    s.currentWaypoint(), s.lastReachedWaypoint(), s.positionNanos());
+            if (!online) {
+                online = true;
+                requestStreams(); // SITL sends only HEARTBEAT until asked
+            }
+        } else if (payload instanceof GlobalPositionInt p) {
+            double vn = p.vx() / 100.0;
+            double ve = p.vy() / 100.0;
+            double heading = p.hdg() == 0xFFFF ? s.headingDeg() : p.hdg() / 100.0;
+            next = new DroneState(new GeoPoint(p.lat() / 1e7, p.lon() / 1e7, p.alt() / 1000.0),
+                    p.relativeAlt() / 1000.0, vn, ve, p.vz() / 100.0, heading, s.mode(), s.armed(), s.gpsReady(),
+                    s.currentWaypoint(), s.lastReachedWaypoint(), clock.nanos());
+        } else if (payload instanceof EkfStatusReport ekf) {
+            int flags = ekf.flags().value();
+            boolean ready = (flags & EKF_POS_HORIZ_ABS) != 0 && (flags & EKF_CONST_POS_MODE) == 0;
+            next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
+                    s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), ready, s.currentWaypoint(),
+                    s.lastReachedWaypoint(), s.positionNanos());
+        } else if (payload instanceof MissionCurrent mc) {
+            next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
+                    s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), s.gpsReady(), mc.seq(),
+                    s.lastReachedWaypoint(), s.positionNanos());
+        } else if (payload instanceof MissionItemReached r) {
+            next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
+                    s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), s.gpsReady(), s.currentWaypoint(),
+                    r.seq(), s.positionNanos());
+            if (r.seq() != s.lastReachedWaypoint()) {
+                notify(l -> l.onWaypointReached(r.seq()));
+            }
+        } else if (payload instanceof Statustext t) {
+            lastStatusText = t.text();
+            notify(l -> l.onStatusText(t.severity().value(), t.text()));
+        }
+        if (!next.equals(s)) {
+            state = next;
+            DroneState published = next;
+            notify(l -> l.onState(published));
+        }
+    }
+
+    private void notify(Consumer<DroneListener> call) {
+        for (DroneListener l : listeners) {
+            try {
+                call.accept(l);
+            } catch (RuntimeException e) {
+                System.err.println("warning: listener of drone " + id + " failed: " + e);
+            }
+        }
+    }
+
+    /** The drone as its orders see it. */
+    private final class Link implements DroneLink {
+        @Override
+        public void send(Object payload) {
+            transport.accept(codec.encode(payload));
+        }
+
+        @Override
+        public int targetSystem() {
+            return targetSystem;
+        }
+
+        @Override
+        public int targetComponent() {
+            return targetComponent;
+        }
+
+        @Override
+        public long nanos() {
+            return clock.nanos();
+        }
+
+        @Override
+        public boolean missionIntPreferred() {
+            return missionIntPreferred;
+        }
+
+        @Override
+        public void missionIntPreferred(boolean preferred) {
+            missionIntPreferred = preferred;
+        }
+    }
+}
