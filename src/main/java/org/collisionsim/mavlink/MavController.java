@@ -1,0 +1,391 @@
+package org.collisionsim.mavlink;
+
+import java.io.IOException;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.StandardSocketOptions;
+import java.nio.ByteBuffer;
+import java.nio.channels.DatagramChannel;
+import java.nio.channels.SelectionKey;
+import java.nio.channels.Selector;
+import java.nio.channels.SocketChannel;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Queue;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.atomic.AtomicLong;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.vehicle.MavEndpoint;
+
+/**
+ * The MAVLink engine (SPEC §2, §5): one I/O thread ("mavlink-io") with one NIO selector serves every drone, over
+ * one UDP socket (drones told apart by their source address: every SITL is system 1) and over TCP connections
+ * to SITL's 5760 + 10·n. All protocol work happens on that thread, in the {@link Drone}s.
+ */
+public final class MavController implements AutoCloseable {
+
+    private static final long TICK_WALL_NANOS = 5_000_000L;
+    private static final long SELECT_WALL_MS = 10;
+    private static final long CONNECT_RETRY_WALL_NANOS = 200_000_000L;
+    private static final int MAX_PENDING_TCP_BYTES = 1 << 20;
+
+    private final SimClock clock;
+    private final MavControllerConfig config;
+    private final List<Drone> drones = new CopyOnWriteArrayList<>();
+    private final Queue<Runnable> tasks = new ConcurrentLinkedQueue<>();
+    private final AtomicLong controllerDropped = new AtomicLong();
+    private final ByteBuffer readBuffer = ByteBuffer.allocate(65536);
+
+    // owned by the I/O thread
+    private final Map<InetSocketAddress, Drone> udpBySource = new HashMap<>();
+    private final Map<InetAddress, UdpPeer> udpAwaitingPort = new HashMap<>();
+    private final List<TcpPeer> tcpPeers = new ArrayList<>();
+
+    private Selector selector;
+    private DatagramChannel udp;
+    private Thread thread;
+    private volatile boolean running;
+
+    public MavController(SimClock clock, MavControllerConfig config) {
+        this.clock = clock;
+        this.config = config;
+    }
+
+    /** Binds the UDP socket and starts the I/O thread. */
+    public void start() throws IOException {
+        selector = Selector.open();
+        udp = DatagramChannel.open();
+        udp.configureBlocking(false);
+        udp.bind(config.udpBind());
+        udp.register(selector, SelectionKey.OP_READ);
+        running = true;
+        thread = new Thread(this::loop, "mavlink-io");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Where UDP vehicles must send their MAVLink. */
+    public InetSocketAddress udpAddress() {
+        try {
+            return (InetSocketAddress) udp.getLocalAddress();
+        } catch (IOException e) {
+            throw new IllegalStateException("controller socket closed", e);
+        }
+    }
+
+    /**
+     * Adds a drone. UDP: its datagrams are recognised by source address (port 0: the first datagram from that
+     * host fixes the port). TCP: the controller connects, retrying until the configured connect timeout.
+     */
+    public Drone attach(int droneId, MavEndpoint endpoint) {
+        InetSocketAddress address = normalize(endpoint.address());
+        Drone drone;
+        if (endpoint instanceof MavEndpoint.Udp) {
+            UdpPeer peer = new UdpPeer(address);
+            drone = new Drone(droneId, clock, config, peer::send);
+            peer.drone = drone;
+            tasks.add(() -> {
+                if (address.getPort() == 0) {
+                    udpAwaitingPort.put(address.getAddress(), peer);
+                } else {
+                    udpBySource.put(address, drone);
+                }
+            });
+        } else {
+            TcpPeer peer = new TcpPeer(address, System.nanoTime() + config.tcpConnectTimeout().toNanos());
+            drone = new Drone(droneId, clock, config, peer::send);
+            peer.drone = drone;
+            tasks.add(() -> {
+                tcpPeers.add(peer);
+                peer.connect();
+            });
+        }
+        drones.add(drone);
+        if (selector != null) {
+            selector.wakeup();
+        }
+        return drone;
+    }
+
+    public List<Drone> drones() {
+        return List.copyOf(drones);
+    }
+
+    public MavStats stats() {
+        long received = 0;
+        long sent = 0;
+        long dropped = controllerDropped.get();
+        for (Drone d : drones) {
+            received += d.framesReceived();
+            sent += d.framesSent();
+            dropped += d.framesDropped();
+        }
+        return new MavStats(received, sent, dropped);
+    }
+
+    /** Stops the I/O thread, closes the sockets and fails every pending order with LINK_LOST. */
+    @Override
+    public void close() {
+        running = false;
+        if (thread != null) {
+            selector.wakeup();
+            try {
+                thread.join(2000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+        for (TcpPeer p : tcpPeers) {
+            p.closeChannel();
+        }
+        closeQuietly(udp);
+        closeQuietly(selector);
+        for (Drone d : drones) {
+            d.linkLost();
+        }
+    }
+
+    // ---------------------------------------------------------------- I/O thread
+
+    private void loop() {
+        long nextTick = 0;
+        while (running) {
+            try {
+                for (Runnable t; (t = tasks.poll()) != null; ) {
+                    t.run();
+                }
+                selector.select(SELECT_WALL_MS);
+                for (SelectionKey key : selector.selectedKeys()) {
+                    if (!key.isValid()) {
+                        continue;
+                    }
+                    if (key.channel() == udp) {
+                        readUdp();
+                    } else {
+                        ((TcpPeer) key.attachment()).ready(key);
+                    }
+                }
+                selector.selectedKeys().clear();
+                long now = System.nanoTime();
+                if (now - nextTick >= 0) {
+                    nextTick = now + TICK_WALL_NANOS;
+                    for (TcpPeer p : tcpPeers) {
+                        p.retryConnectIfDue(now);
+                    }
+                    for (Drone d : drones) {
+                        guarded(d, d::tick);
+                    }
+                }
+            } catch (IOException | RuntimeException e) {
+                if (running) {
+                    System.err.println("warning: MAVLink I/O loop: " + e);
+                }
+            }
+        }
+    }
+
+    private void readUdp() throws IOException {
+        while (true) {
+            readBuffer.clear();
+            InetSocketAddress source = (InetSocketAddress) udp.receive(readBuffer);
+            if (source == null) {
+                return;
+            }
+            Drone drone = routeUdp(source);
+            if (drone == null) {
+                controllerDropped.incrementAndGet(); // from nobody we know
+                continue;
+            }
+            byte[] data = readBuffer.array();
+            int length = readBuffer.position();
+            guarded(drone, () -> drone.receive(data, 0, length));
+        }
+    }
+
+    private Drone routeUdp(InetSocketAddress source) {
+        Drone drone = udpBySource.get(source);
+        if (drone == null) {
+            UdpPeer awaiting = udpAwaitingPort.remove(source.getAddress());
+            if (awaiting != null) {
+                awaiting.address = source;
+                udpBySource.put(source, awaiting.drone);
+                drone = awaiting.drone;
+            }
+        }
+        return drone;
+    }
+
+    private static void guarded(Drone drone, Runnable work) {
+        try {
+            work.run();
+        } catch (RuntimeException e) {
+            System.err.println("warning: drone " + drone.id() + ": " + e);
+        }
+    }
+
+    private static InetSocketAddress normalize(InetSocketAddress a) {
+        if (a.getAddress() == null || a.getAddress().isAnyLocalAddress()) {
+            return new InetSocketAddress(InetAddress.getLoopbackAddress(), a.getPort());
+        }
+        return a;
+    }
+
+    private static void closeQuietly(AutoCloseable c) {
+        if (c == null) {
+            return;
+        }
+        try {
+            c.close();
+        } catch (Exception ignored) {
+            // closing: nothing left to do with it
+        }
+    }
+
+    /** A drone on the shared UDP socket. */
+    private final class UdpPeer {
+        private InetSocketAddress address;
+        private Drone drone;
+
+        UdpPeer(InetSocketAddress address) {
+            this.address = address;
+        }
+
+        void send(byte[] frame) {
+            try {
+                if (address.getPort() == 0 || udp.send(ByteBuffer.wrap(frame), address) == 0) {
+                    controllerDropped.incrementAndGet(); // port unknown yet, or socket buffer full
+                }
+            } catch (IOException e) {
+                controllerDropped.incrementAndGet();
+            }
+        }
+    }
+
+    /** A drone reached by TCP: connects (again and again until its deadline), reads, writes what is pending. */
+    private final class TcpPeer {
+        private final InetSocketAddress address;
+        private final long connectDeadlineWallNanos;
+        private final Deque<ByteBuffer> pending = new ArrayDeque<>();
+        private int pendingBytes;
+        private Drone drone;
+        private SocketChannel channel;
+        private SelectionKey key;
+        private long nextAttemptWallNanos = Long.MAX_VALUE;
+
+        TcpPeer(InetSocketAddress address, long connectDeadlineWallNanos) {
+            this.address = address;
+            this.connectDeadlineWallNanos = connectDeadlineWallNanos;
+        }
+
+        void connect() {
+            nextAttemptWallNanos = Long.MAX_VALUE;
+            try {
+                channel = SocketChannel.open();
+                channel.configureBlocking(false);
+                channel.setOption(StandardSocketOptions.TCP_NODELAY, true);
+                boolean connected = channel.connect(address);
+                key = channel.register(selector, connected ? SelectionKey.OP_READ : SelectionKey.OP_CONNECT, this);
+                if (connected) {
+                    flush();
+                }
+            } catch (IOException e) {
+                connectFailed(e);
+            }
+        }
+
+        void retryConnectIfDue(long nowWall) {
+            if (nowWall - nextAttemptWallNanos >= 0) {
+                connect();
+            }
+        }
+
+        private void connectFailed(IOException e) {
+            closeChannel();
+            long now = System.nanoTime();
+            if (now - connectDeadlineWallNanos < 0) {
+                nextAttemptWallNanos = now + CONNECT_RETRY_WALL_NANOS; // SITL may not listen yet
+            } else {
+                System.err.println("warning: drone " + drone.id() + ": cannot connect to " + address + ": " + e);
+                drone.linkLost();
+            }
+        }
+
+        void ready(SelectionKey k) {
+            try {
+                if (k.isConnectable()) {
+                    channel.finishConnect();
+                    k.interestOps(SelectionKey.OP_READ);
+                    flush();
+                    return;
+                }
+                if (k.isReadable()) {
+                    readBuffer.clear();
+                    int n = channel.read(readBuffer);
+                    if (n < 0) {
+                        System.err.println("warning: drone " + drone.id() + ": " + address + " closed the connection");
+                        closeChannel();
+                        drone.linkLost();
+                        return;
+                    }
+                    byte[] data = readBuffer.array();
+                    guarded(drone, () -> drone.receive(data, 0, n));
+                }
+                if (k.isValid() && k.isWritable()) {
+                    flush();
+                }
+            } catch (IOException e) {
+                if (k.isValid() && (k.interestOps() & SelectionKey.OP_CONNECT) != 0) {
+                    connectFailed(e);
+                } else {
+                    System.err.println("warning: drone " + drone.id() + ": " + address + ": " + e);
+                    closeChannel();
+                    drone.linkLost();
+                }
+            }
+        }
+
+        void send(byte[] frame) {
+            if (pendingBytes + frame.length > MAX_PENDING_TCP_BYTES) {
+                controllerDropped.incrementAndGet();
+                return;
+            }
+            pending.add(ByteBuffer.wrap(frame));
+            pendingBytes += frame.length;
+            if (channel != null && channel.isConnected()) {
+                try {
+                    flush();
+                } catch (IOException e) {
+                    controllerDropped.incrementAndGet();
+                }
+            }
+        }
+
+        private void flush() throws IOException {
+            while (!pending.isEmpty()) {
+                ByteBuffer b = pending.peekFirst();
+                int n = channel.write(b);
+                pendingBytes -= n;
+                if (b.hasRemaining()) {
+                    key.interestOps(SelectionKey.OP_READ | SelectionKey.OP_WRITE);
+                    return;
+                }
+                pending.pollFirst();
+            }
+            key.interestOps(SelectionKey.OP_READ);
+        }
+
+        void closeChannel() {
+            if (key != null) {
+                key.cancel();
+            }
+            closeQuietly(channel);
+            channel = null;
+            key = null;
+        }
+    }
+}
