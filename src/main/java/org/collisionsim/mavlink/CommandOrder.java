@@ -4,6 +4,8 @@ import io.dronefleet.mavlink.common.CommandAck;
 import io.dronefleet.mavlink.common.CommandLong;
 import io.dronefleet.mavlink.common.MavCmd;
 import io.dronefleet.mavlink.util.EnumValue;
+import java.time.Duration;
+import java.util.Arrays;
 
 /**
  * A COMMAND_LONG answered by COMMAND_ACK. With a refusal window, a refused command (pre-arm checks not passed
@@ -24,15 +26,20 @@ final class CommandOrder extends Order<CommandResult> {
     private int confirmation;
 
     /** @param params param1..param7 (missing ones are 0) */
-    CommandOrder(String name, int command, long refusalWindowNanos, float... params) {
-        this.name = name;
-        this.command = command;
-        this.params = java.util.Arrays.copyOf(params, 7);
-        this.refusalWindowNanos = refusalWindowNanos;
+    CommandOrder(String name, int command, float... params) {
+        this(name, command, Duration.ZERO, params);
     }
 
-    CommandOrder(String name, int command, float... params) {
-        this(name, command, 0, params);
+    private CommandOrder(String name, int command, Duration refusalWindow, float... params) {
+        this.name = name;
+        this.command = command;
+        this.params = Arrays.copyOf(params, 7);
+        this.refusalWindowNanos = refusalWindow.toNanos();
+    }
+
+    /** A command whose refusals (DENIED, TEMPORARILY_REJECTED) are retried until {@code refusalWindow} has passed. */
+    static CommandOrder retryingRefusals(String name, int command, Duration refusalWindow, float... params) {
+        return new CommandOrder(name, command, refusalWindow, params);
     }
 
     @Override

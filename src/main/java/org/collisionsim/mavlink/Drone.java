@@ -119,8 +119,8 @@ public final class Drone {
 
     /** Arms; a refusal (pre-arm checks) is retried during the configured window and then logged with its reason. */
     public CompletableFuture<CommandResult> arm() {
-        CompletableFuture<CommandResult> f = submit(new CommandOrder("arm", CommandOrder.CMD_COMPONENT_ARM_DISARM,
-                config.armRetryWindow().toNanos(), 1));
+        CompletableFuture<CommandResult> f = submit(CommandOrder.retryingRefusals("arm",
+                CommandOrder.CMD_COMPONENT_ARM_DISARM, config.armRetryWindow(), 1));
         return f.whenComplete((r, e) -> {
             if (r != null && !r.ok()) {
                 System.err.println("warning: drone " + id + " refused to arm (" + r + "): " + lastStatusText);
