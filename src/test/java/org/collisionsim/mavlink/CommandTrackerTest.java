@@ -40,7 +40,7 @@ class CommandTrackerTest {
 
     static Heartbeat heartbeat(CopterMode mode) {
         return Heartbeat.builder().type(MavType.MAV_TYPE_QUADROTOR).autopilot(MavAutopilot.MAV_AUTOPILOT_ARDUPILOTMEGA)
-                .customMode(mode.customMode()).build();
+                .baseMode(EnumValue.create(0)).systemStatus(EnumValue.create(0)).customMode(mode.customMode()).build();
     }
 
     static CommandAck ack(int command, MavResult result) {
