@@ -16,6 +16,7 @@ import io.dronefleet.mavlink.common.MissionRequestList;
 import io.dronefleet.mavlink.common.SetMode;
 import io.dronefleet.mavlink.minimal.Heartbeat;
 import io.dronefleet.mavlink.minimal.MavAutopilot;
+import io.dronefleet.mavlink.minimal.MavState;
 import io.dronefleet.mavlink.minimal.MavType;
 import io.dronefleet.mavlink.util.EnumValue;
 import java.time.Duration;
@@ -40,7 +41,7 @@ class CommandTrackerTest {
 
     static Heartbeat heartbeat(CopterMode mode) {
         return Heartbeat.builder().type(MavType.MAV_TYPE_QUADROTOR).autopilot(MavAutopilot.MAV_AUTOPILOT_ARDUPILOTMEGA)
-                .baseMode(EnumValue.create(0)).systemStatus(EnumValue.create(0)).customMode(mode.customMode()).build();
+                .baseMode(EnumValue.create(0)).systemStatus(MavState.MAV_STATE_STANDBY).customMode(mode.customMode()).build();
     }
 
     static CommandAck ack(int command, MavResult result) {
