@@ -64,8 +64,8 @@ public final class Drone {
     private boolean missionIntPreferred = true;
     private long lastPacketNanos = -1;
     private long streamRequestNanos = -1;
-    private long lastOverrideNanos = Long.MIN_VALUE;
-    private long lastGcsHeartbeatNanos = Long.MIN_VALUE;
+    private long lastOverrideNanos = Long.MIN_VALUE / 2; // "long ago", without overflow in now - last
+    private long lastGcsHeartbeatNanos = Long.MIN_VALUE / 2;
 
     /** @param transport writes one encoded frame to the drone (called on the I/O thread) */
     Drone(int id, SimClock clock, MavControllerConfig config, Consumer<byte[]> transport) {
@@ -122,7 +122,7 @@ public final class Drone {
         CompletableFuture<CommandResult> f = submit(CommandOrder.retryingRefusals("arm",
                 CommandOrder.CMD_COMPONENT_ARM_DISARM, config.armRetryWindow(), 1));
         return f.whenComplete((r, e) -> {
-            if (r != null && !r.ok()) {
+            if (r == CommandResult.DENIED || r == CommandResult.FAILED || r == CommandResult.UNSUPPORTED) {
                 System.err.println("warning: drone " + id + " refused to arm (" + r + "): " + lastStatusText);
             }
         });
