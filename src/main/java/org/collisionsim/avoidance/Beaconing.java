@@ -20,6 +20,7 @@ public final class Beaconing implements AutoCloseable {
     private final ByteBuffer buffer = ByteBuffer.allocateDirect(BeaconCodec.MAX_BYTES);
     private final AtomicLong sent = new AtomicLong();
     private volatile ScheduledFuture<?> task;
+    private volatile TimedBeacon lastSent;
 
     private Beaconing(DatagramChannel channel, BeaconPlanner planner, SimScheduler scheduler) {
         this.channel = channel;
@@ -50,8 +51,15 @@ public final class Beaconing implements AutoCloseable {
         return sent.get();
     }
 
+    /** The last beacon sent and when, or null before the first: the detector's own beacon. */
+    public TimedBeacon lastSent() {
+        return lastSent;
+    }
+
     private void sendOne() {
-        BeaconCodec.encode(planner.next(scheduler.clock().nanos()), buffer);
+        long now = scheduler.clock().nanos();
+        Beacon beacon = planner.next(now);
+        BeaconCodec.encode(beacon, buffer);
         try {
             channel.write(buffer);
         } catch (IOException e) {
@@ -59,6 +67,7 @@ public final class Beaconing implements AutoCloseable {
             throw new UncheckedIOException("beacon not sent: " + e.getMessage(), e);
         }
         sent.incrementAndGet();
+        lastSent = new TimedBeacon(beacon, now);
     }
 
     @Override

@@ -1,7 +1,58 @@
 package org.collisionsim.cli;
 
-public final class Main {
+import java.io.IOException;
+import java.io.PrintWriter;
+import org.collisionsim.mission.InputException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** The command line: {@code collisionsim run|battery|emulate|bench ...}. */
+@Command(name = "collisionsim", mixinStandardHelpOptions = true, version = "CollisionSimulator 0.1.0",
+        description = "Multicopter collision avoidance simulator: flies virtual ArduCopter drones on missions and "
+                + "runs a beacon-based avoidance protocol between them.",
+        subcommands = {RunCommand.class, BatteryCommand.class, EmulateCommand.class, BenchCommand.class})
+public final class Main implements Runnable {
+
+    /** Exit code for bad input (files, options). */
+    public static final int EXIT_BAD_INPUT = 2;
+    /** Exit code for a failure that is not the user's input (I/O, a vehicle that would not start). */
+    public static final int EXIT_FAILURE = 1;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+
     public static void main(String[] args) {
-        System.out.println("collisionsim");
+        System.exit(execute(args));
+    }
+
+    /** Runs a command line and returns its exit code; bad input never shows a stack trace. */
+    public static int execute(String... args) {
+        CommandLine cli = new CommandLine(new Main());
+        cli.setParameterExceptionHandler((ex, a) -> {
+            PrintWriter err = ex.getCommandLine().getErr();
+            err.println("collisionsim: " + ex.getMessage());
+            err.println("Try 'collisionsim " + ex.getCommandLine().getCommandName() + " --help'.");
+            return EXIT_BAD_INPUT;
+        });
+        cli.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+            PrintWriter err = commandLine.getErr();
+            if (ex instanceof InputException) {
+                err.println("collisionsim: " + ex.getMessage());
+                return EXIT_BAD_INPUT;
+            }
+            if (ex instanceof IOException || ex instanceof java.io.UncheckedIOException) {
+                err.println("collisionsim: " + ex.getMessage());
+                return EXIT_FAILURE;
+            }
+            err.println("collisionsim: internal error: " + ex);
+            ex.printStackTrace(err);
+            return EXIT_FAILURE;
+        });
+        return cli.execute(args);
     }
 }

@@ -11,6 +11,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.ScheduledFuture;
 import java.util.function.Function;
 import java.util.function.Predicate;
+import org.collisionsim.avoidance.CollisionCheck;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.Utm;
@@ -51,7 +52,7 @@ public final class Experiment {
     private final VehicleBackend backend;
     private final MavController controller;
     private final Avoidance avoidance;
-    private final CollisionMonitor collisionMonitor;
+    private final CollisionCheck collisionCheck;
     private final Duration collisionCheckPeriod;
     private final CollisionPolicy collisionPolicy;
     private final ExperimentListener listener;
@@ -60,12 +61,14 @@ public final class Experiment {
     private final Object notifier = new Object();
     private final List<DroneRun> runs = new ArrayList<>();
     private final List<CollisionRecord> collisions = new CopyOnWriteArrayList<>();
+    /** Pairs already reported: a pair that stays close is one collision, not one per check. */
+    private final java.util.Set<List<Integer>> collided = java.util.concurrent.ConcurrentHashMap.newKeySet();
     private volatile Phase phase = Phase.CONFIGURING;
     private volatile long testStartNanos = -1;
 
     public Experiment(Scenario scenario, ExperimentConfig config, SimClock clock, SimScheduler scheduler,
                       VehicleBackend backend, MavController controller, Avoidance avoidance,
-                      CollisionMonitor collisionMonitor, Duration collisionCheckPeriod,
+                      CollisionCheck collisionCheck, Duration collisionCheckPeriod,
                       CollisionPolicy collisionPolicy, ExperimentListener listener) {
         if (config.drones() < 1 || config.drones() > scenario.droneCount()) {
             throw new IllegalArgumentException("drones must be 1.." + scenario.droneCount());
@@ -77,7 +80,7 @@ public final class Experiment {
         this.backend = backend;
         this.controller = controller;
         this.avoidance = avoidance;
-        this.collisionMonitor = collisionMonitor;
+        this.collisionCheck = collisionCheck;
         this.collisionCheckPeriod = collisionCheckPeriod;
         this.collisionPolicy = collisionPolicy;
         this.listener = listener;
@@ -225,6 +228,8 @@ public final class Experiment {
                 }
             }
             if (collisionPolicy == CollisionPolicy.STOP && !collisions.isEmpty()) {
+                event("collision: stopping the protocol and landing every drone");
+                avoidance.close();
                 landEveryone();
                 return;
             }
@@ -240,11 +245,15 @@ public final class Experiment {
                 positions.put(r.id, utm.toUtm(s.position().withAltM(s.relativeAltM())));
             }
         }
-        List<CollisionRecord> found = collisionMonitor.check(positions, testTimeS(clock.nanos()));
-        for (CollisionRecord c : found) {
-            collisions.add(c);
-            event(String.format(java.util.Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)", c.droneA(),
-                    c.droneB(), c.distanceM()));
+        List<CollisionCheck.Collision> found = collisionCheck.check(positions, clock.nanos());
+        for (CollisionCheck.Collision c : found) {
+            if (collided.add(List.of(c.droneA(), c.droneB()))) {
+                CollisionRecord record = new CollisionRecord(c.droneA(), c.droneB(), testTimeS(c.atNanos()),
+                        Math.hypot(c.horizontalM(), c.altitudeDiffM()));
+                collisions.add(record);
+                event(String.format(java.util.Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)",
+                        record.droneA(), record.droneB(), record.distanceM()));
+            }
         }
         if (!found.isEmpty()) {
             synchronized (notifier) {
@@ -263,9 +272,13 @@ public final class Experiment {
         }
         orders.forEach(f -> f.exceptionally(t -> CommandResult.FAILED));
         long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
-        while (clock.nanos() < deadline
-                && runs.stream().anyMatch(r -> r.drone.state().armed() && !r.vehicle.died().isDone())) {
-            pause();
+        try {
+            while (clock.nanos() < deadline
+                    && runs.stream().anyMatch(r -> r.drone.state().armed() && !r.vehicle.died().isDone())) {
+                pause();
+            }
+        } catch (RunAbort interrupted) {
+            event("stopped waiting for the landings: " + interrupted.getMessage());
         }
     }
 
@@ -324,7 +337,8 @@ public final class Experiment {
         configuration.putAll(config.describe());
         configuration.putAll(avoidance.describe());
         return new RunResult(scenario.name(), backend.name(), avoidance.name(), config.speedup(), config.seed(),
-                outcome.label(), abortReason, testEnd, drones, collisions, collisionMonitor.minSeparationM(),
+                outcome.label(), abortReason, testEnd, drones, collisions,
+                collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM).orElse(Double.NaN),
                 avoidance.beaconStats(), configuration);
     }
 

@@ -1,0 +1,90 @@
+package org.collisionsim.cli;
+
+import java.nio.file.Path;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.avoidance.ProtocolConfigLoader;
+import org.collisionsim.link.LinkModel;
+import org.collisionsim.link.LinkModels;
+import org.collisionsim.mission.InputException;
+import org.collisionsim.vehicle.sitl.SitlBinary;
+import picocli.CommandLine.Option;
+
+/** The options shared by {@code run} and {@code battery}: how the drones are flown. */
+final class FlightOptions {
+
+    @Option(names = "--backend", paramLabel = "emulated|sitl", defaultValue = "emulated",
+            description = "Vehicles: the built-in emulator (default) or ArduCopter SITL processes.")
+    String backend;
+
+    @Option(names = "--speedup", paramLabel = "S",
+            description = "Simulated seconds per wall second (default 10 on the emulator, 1 on SITL).")
+    Double speedup;
+
+    @Option(names = "--min-altitude", paramLabel = "M", defaultValue = "5",
+            description = "Minimum flight altitude in metres (default ${DEFAULT-VALUE}).")
+    double minAltitudeM;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
+            description = "Seed of every random choice (link losses), so a run repeats (default ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--sitl-bin", paramLabel = "PATH",
+            description = "The arducopter SITL binary (default: $ARDUCOPTER_BIN).")
+    String sitlBin;
+
+    @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a", defaultValue = "80211a",
+            description = "Wireless link model between drones (default ${DEFAULT-VALUE}).")
+    String link;
+
+    @Option(names = "--protocol-config", paramLabel = "FILE",
+            description = "Protocol parameters (default: the values of config/protocol.properties).")
+    Path protocolConfig;
+
+    double speedup() throws InputException {
+        double s = speedup != null ? speedup : "sitl".equals(backend) ? 1 : 10;
+        if (!(s > 0) || Double.isInfinite(s)) {
+            throw new InputException("--speedup: must be a positive number, got " + s);
+        }
+        return s;
+    }
+
+    double minAltitudeM() throws InputException {
+        if (!(minAltitudeM > 0) || Double.isInfinite(minAltitudeM)) {
+            throw new InputException("--min-altitude: must be a positive number of metres, got " + minAltitudeM);
+        }
+        return minAltitudeM;
+    }
+
+    Path sitlBinary() throws InputException {
+        return "sitl".equals(backend) ? SitlBinary.resolve(sitlBin, System.getenv()) : null;
+    }
+
+    ProtocolConfig protocol() throws InputException {
+        return protocolConfig == null ? ProtocolConfig.defaults() : ProtocolConfigLoader.load(protocolConfig);
+    }
+
+    LinkModel linkModel() throws InputException {
+        return LinkModels.parse(link);
+    }
+
+    void checkBackend() throws InputException {
+        if (!java.util.Set.of("emulated", "sitl").contains(backend)) {
+            throw new InputException("--backend: unknown backend '" + backend + "' (emulated, sitl)");
+        }
+    }
+
+    /** config/ of the installation: the launcher passes its folder as collisionsim.home. */
+    static Path configDir() {
+        return Path.of(System.getProperty("collisionsim.home", ".")).resolve("config");
+    }
+
+    /** The folder of a run's results: the option, else results/&lt;scenario&gt;-&lt;timestamp&gt;/. */
+    static Path outDir(Path option, String scenario) {
+        if (option != null) {
+            return option;
+        }
+        String stamp = java.time.LocalDateTime.now().format(java.time.format.DateTimeFormatter
+                .ofPattern("yyyyMMdd-HHmmss"));
+        return Path.of("results", scenario + "-" + stamp);
+    }
+}

@@ -1,0 +1,93 @@
+package org.collisionsim.cli;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.collisionsim.experiment.Experiment;
+import org.collisionsim.experiment.ExperimentConfig;
+import org.collisionsim.experiment.Runner;
+import org.collisionsim.experiment.RunSpec;
+import org.collisionsim.mission.InputException;
+import org.collisionsim.mission.Scenario;
+import org.collisionsim.mission.ScenarioLoader;
+import org.collisionsim.report.RunResult;
+import org.collisionsim.report.SummaryText;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code collisionsim run SCENARIO}: one headless experiment, from mission files to landing and results. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = "Fly one scenario folder and write its results. Exit codes: 0 completed, 2 bad input, "
+                + "3 collision, 4 aborted.")
+final class RunCommand implements Callable<Integer> {
+
+    @Parameters(paramLabel = "SCENARIO", description = "A scenario folder (mission.kml or *.waypoints/*.plan, "
+            + "plus speeds.txt).")
+    Path scenarioDir;
+
+    @Mixin
+    FlightOptions flight;
+
+    @Option(names = "--drones", paramLabel = "N", description = "How many drones fly (default: one per mission).")
+    Integer drones;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Results folder (default results/<scenario>-<time>/).")
+    Path out;
+
+    @Option(names = "--protocol", paramLabel = "on|off", defaultValue = "on",
+            description = "Run the collision avoidance protocol (default ${DEFAULT-VALUE}).")
+    String protocol;
+
+    @Option(names = "--collisions", paramLabel = "stop|record", defaultValue = "stop",
+            description = "On a collision, land every drone and end (stop), or only record it (default "
+                    + "${DEFAULT-VALUE}).")
+    String collisions;
+
+    @Override
+    public Integer call() throws Exception {
+        RunSpec spec = spec();
+        System.out.println("collisionsim: " + spec.scenario().name() + " with " + spec.experiment().drones()
+                + " drones on " + spec.backend() + ", protocol " + (spec.protocolOn() ? "on" : "off") + ", speed-up "
+                + spec.experiment().speedup() + "; results in " + spec.outDir());
+        RunResult result = new Runner().run(spec, new ConsoleProgress(System.out, ""));
+        System.out.println();
+        System.out.print(SummaryText.format(result));
+        System.out.println("\nResults written to " + spec.outDir());
+        return outcomeExitCode(result);
+    }
+
+    static int outcomeExitCode(RunResult result) {
+        return switch (result.outcome()) {
+            case "completed" -> 0;
+            case "collision" -> 3;
+            default -> 4;
+        };
+    }
+
+    private RunSpec spec() throws InputException {
+        flight.checkBackend();
+        boolean on = parseOnOff("--protocol", protocol);
+        Experiment.CollisionPolicy policy = switch (collisions) {
+            case "stop" -> Experiment.CollisionPolicy.STOP;
+            case "record" -> Experiment.CollisionPolicy.RECORD;
+            default -> throw new InputException("--collisions: expected stop or record, got '" + collisions + "'");
+        };
+        if (drones != null && drones < 1) {
+            throw new InputException("--drones: must be at least 1, got " + drones);
+        }
+        Scenario scenario = new ScenarioLoader().load(scenarioDir, flight.minAltitudeM(), drones);
+        ExperimentConfig config = ExperimentConfig.defaults(scenario.droneCount(), flight.speedup(),
+                flight.minAltitudeM(), flight.seed);
+        return new RunSpec(scenario, flight.backend, config, flight.sitlBinary(), FlightOptions.configDir(),
+                FlightOptions.outDir(out, scenario.name()), on, flight.protocol(), flight.linkModel(), policy);
+    }
+
+    static boolean parseOnOff(String option, String value) throws InputException {
+        return switch (value) {
+            case "on" -> true;
+            case "off" -> false;
+            default -> throw new InputException(option + ": expected on or off, got '" + value + "'");
+        };
+    }
+}

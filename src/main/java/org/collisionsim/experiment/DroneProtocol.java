@@ -1,0 +1,184 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.CompletableFuture;
+import org.collisionsim.avoidance.AvoidanceActions;
+import org.collisionsim.avoidance.BeaconExchange;
+import org.collisionsim.avoidance.BeaconPlanner;
+import org.collisionsim.avoidance.BeaconSource;
+import org.collisionsim.avoidance.Beaconing;
+import org.collisionsim.avoidance.CollisionDetector;
+import org.collisionsim.avoidance.DetectorInput;
+import org.collisionsim.avoidance.OwnFix;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.avoidance.ProtocolState;
+import org.collisionsim.avoidance.TimedBeacon;
+import org.collisionsim.avoidance.Transition;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.geo.UtmPoint;
+import org.collisionsim.mavlink.CommandResult;
+import org.collisionsim.mavlink.CopterMode;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mission.MissionItem;
+
+/**
+ * The protocol on one drone: what its beacons are made of (telemetry, mission progress, detector state), its
+ * Beaconing, its CollisionDetector, and the detector's orders carried out through the drone's MAVLink commands.
+ */
+final class DroneProtocol implements BeaconSource, AvoidanceActions {
+
+    private final Drone drone;
+    private final Utm utm;
+    /** Uploaded mission by seq: the UTM point of each positional item, null for the others. */
+    private final List<UtmPoint> routeBySeq;
+    private final CollisionDetector detector;
+    private final ExperimentListener listener;
+    private final SimScheduler scheduler;
+    private Beaconing beaconing;
+    private volatile boolean finished;
+
+    DroneProtocol(Drone drone, List<MissionItem> upload, Utm utm, ProtocolConfig config, SimScheduler scheduler,
+                  ExperimentListener listener) {
+        this.drone = drone;
+        this.utm = utm;
+        this.scheduler = scheduler;
+        this.listener = listener;
+        List<UtmPoint> route = new ArrayList<>();
+        for (MissionItem item : upload) {
+            route.add(item.isPositional() ? utm.toUtm(item.position()) : null);
+        }
+        this.routeBySeq = route;
+        this.detector = new CollisionDetector(drone.id(), config, this);
+    }
+
+    int id() {
+        return drone.id();
+    }
+
+    CollisionDetector detector() {
+        return detector;
+    }
+
+    void startBeaconing(BeaconPlanner planner, ProtocolConfig config, java.net.InetSocketAddress broker)
+            throws IOException {
+        beaconing = Beaconing.start(planner, scheduler, config, broker);
+    }
+
+    long beaconsSent() {
+        return beaconing == null ? 0 : beaconing.sent();
+    }
+
+    /** One risk-and-state check; a drone that has landed leaves the protocol (its beacons then expire). */
+    void step(long nowNanos, BeaconExchange exchange) {
+        if (finished) {
+            return;
+        }
+        DroneState s = drone.state();
+        if (!s.armed()) {
+            finish();
+            return;
+        }
+        TimedBeacon own = beaconing == null ? null : beaconing.lastSent();
+        Map<Integer, TimedBeacon> neighbours = new java.util.HashMap<>();
+        exchange.receivedFor(drone.id(), nowNanos)
+                .forEach((id, r) -> neighbours.put(id, new TimedBeacon(r.beacon(), r.receivedNanos())));
+        List<Transition> fired = detector.step(nowNanos, new DetectorInput(position(s), s.groundSpeedMps(), own,
+                neighbours));
+        for (Transition t : fired) {
+            listener.event(String.format(java.util.Locale.ROOT, "drone %d: transition %d %s -> %s (%s)", drone.id(),
+                    t.number(), t.from(), t.to(), detector.avoidingId() < 0 ? "done" : "drone "
+                            + detector.avoidingId()), nowNanos / 1e9);
+        }
+    }
+
+    void finish() {
+        finished = true;
+        if (beaconing != null) {
+            try {
+                beaconing.close();
+            } catch (IOException e) {
+                listener.event("drone " + drone.id() + ": beaconing did not close: " + e.getMessage(),
+                        scheduler.clock().seconds());
+            }
+        }
+    }
+
+    private UtmPoint position(DroneState s) {
+        return utm.toUtm(s.position().withAltM(s.relativeAltM()));
+    }
+
+    @Override
+    public OwnFix fix() {
+        DroneState s = drone.state();
+        return new OwnFix(s.positionNanos(), position(s), s.groundSpeedMps());
+    }
+
+    @Override
+    public ProtocolState state() {
+        return detector.state();
+    }
+
+    @Override
+    public int avoidingId() {
+        return detector.avoidingId();
+    }
+
+    @Override
+    public int eventCount() {
+        return detector.eventCount();
+    }
+
+    @Override
+    public List<UtmPoint> remainingWaypoints() {
+        int current = Math.max(1, drone.state().currentWaypoint());
+        List<UtmPoint> out = new ArrayList<>();
+        for (int seq = current; seq < routeBySeq.size(); seq++) {
+            UtmPoint p = routeBySeq.get(seq);
+            if (p != null) {
+                out.add(p);
+            }
+        }
+        return out;
+    }
+
+    @Override
+    public Optional<UtmPoint> safePoint() {
+        return detector.safePoint();
+    }
+
+    @Override
+    public void stop() {
+        report("stop", drone.stop());
+    }
+
+    @Override
+    public void moveTo(UtmPoint safePoint) {
+        report("move aside", drone.moveTo(utm.toGeo(safePoint)));
+    }
+
+    @Override
+    public void resume() {
+        report("resume", drone.releaseControl().thenCompose(r -> drone.setMode(CopterMode.AUTO)));
+    }
+
+    @Override
+    public void land() {
+        report("emergency land", drone.land());
+    }
+
+    /** Orders are asynchronous: the detector goes on; a failure is told to the user. */
+    private void report(String what, CompletableFuture<CommandResult> order) {
+        order.whenComplete((r, t) -> {
+            if (t != null || !r.ok()) {
+                listener.event("drone " + drone.id() + ": " + what + " failed: " + (t != null ? t : r),
+                        scheduler.clock().seconds());
+            }
+        });
+    }
+}

@@ -1,0 +1,153 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.SplittableRandom;
+import java.util.concurrent.ScheduledFuture;
+import org.collisionsim.avoidance.BeaconExchange;
+import org.collisionsim.avoidance.BeaconPlanner;
+import org.collisionsim.avoidance.Broker;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.avoidance.ProtocolConfigLoader;
+import org.collisionsim.avoidance.ProtocolState;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.link.LinkModel;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.mission.MissionItem;
+import org.collisionsim.report.BeaconStats;
+
+/**
+ * The beacon-based collision avoidance protocol of SPEC §8 in a run: one Broker, and per drone a Beaconing and a
+ * CollisionDetector. Beaconing starts once every drone has a GPS fix; the detectors act only during the test, so
+ * that set-up and take-off are never interrupted.
+ */
+public final class ProtocolAvoidance implements Avoidance {
+
+    private final ProtocolConfig config;
+    private final LinkModel link;
+    private final long seed;
+    private final SimScheduler scheduler;
+    private final Utm utm;
+    private final Map<Integer, List<MissionItem>> uploads;
+    private final ExperimentListener listener;
+    private final List<DroneProtocol> drones = new ArrayList<>();
+    private BeaconExchange exchange;
+    private Broker broker;
+    private ScheduledFuture<?> stepTask;
+    private volatile boolean closed;
+
+    /**
+     * @param uploads the mission each drone flies, as uploaded (seq 0 home), by drone id
+     */
+    public ProtocolAvoidance(ProtocolConfig config, LinkModel link, long seed, SimScheduler scheduler, Utm utm,
+                             Map<Integer, List<MissionItem>> uploads, ExperimentListener listener) {
+        this.config = config;
+        this.link = link;
+        this.seed = seed;
+        this.scheduler = scheduler;
+        this.utm = utm;
+        this.uploads = Map.copyOf(uploads);
+        this.listener = listener;
+    }
+
+    @Override
+    public String name() {
+        return "on";
+    }
+
+    @Override
+    public Map<String, String> describe() {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put("protocol", "on");
+        m.put("link", link.spec());
+        ProtocolConfigLoader.toProperties(config).forEach((k, v) -> m.put("protocol." + k, v));
+        return m;
+    }
+
+    @Override
+    public synchronized void start(List<Drone> fleet) {
+        exchange = new BeaconExchange(link, config.beaconExpiration(), new SplittableRandom(seed));
+        try {
+            broker = Broker.start(config.brokerAddress(), exchange, scheduler);
+            for (Drone d : fleet) {
+                DroneProtocol p = new DroneProtocol(d, uploads.get(d.id()), utm, config, scheduler, listener);
+                p.startBeaconing(new BeaconPlanner(d.id(), config, p), config, broker.address());
+                drones.add(p);
+            }
+        } catch (IOException e) {
+            close();
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    @Override
+    public synchronized void testStarted(long simNanos) {
+        if (!closed) {
+            stepTask = scheduler.every(config.riskCheckPeriod(), this::stepAll);
+        }
+    }
+
+    private void stepAll() {
+        long now = scheduler.clock().nanos();
+        for (DroneProtocol p : drones) {
+            p.step(now, exchange);
+        }
+    }
+
+    private DroneProtocol drone(int id) {
+        return drones.stream().filter(p -> p.id() == id).findFirst()
+                .orElseThrow(() -> new IllegalArgumentException("no drone " + id));
+    }
+
+    @Override
+    public Map<String, Double> stateTimesS(int droneId, long untilNanos) {
+        EnumMap<ProtocolState, Long> nanos = drone(droneId).detector().stateTimesNanos();
+        Map<String, Double> out = new LinkedHashMap<>();
+        nanos.forEach((s, n) -> out.put(s.name(), n / 1e9));
+        return out;
+    }
+
+    @Override
+    public int risksSolved(int droneId) {
+        return drone(droneId).detector().eventCount();
+    }
+
+    @Override
+    public boolean emergencyLanded(int droneId) {
+        return drone(droneId).detector().state() == ProtocolState.EMERGENCY_LAND;
+    }
+
+    @Override
+    public BeaconStats beaconStats() {
+        if (exchange == null) {
+            return BeaconStats.NONE;
+        }
+        BeaconExchange.Stats s = exchange.stats();
+        long sent = drones.stream().mapToLong(DroneProtocol::beaconsSent).sum();
+        return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed());
+    }
+
+    @Override
+    public synchronized void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        if (stepTask != null) {
+            stepTask.cancel(false);
+        }
+        drones.forEach(DroneProtocol::finish);
+        if (broker != null) {
+            try {
+                broker.close();
+            } catch (IOException e) {
+                listener.event("broker did not close: " + e.getMessage(), scheduler.clock().seconds());
+            }
+        }
+    }
+}

@@ -1,0 +1,68 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.collisionsim.avoidance.CollisionCheck;
+import org.collisionsim.clock.ScaledClock;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.mavlink.MavController;
+import org.collisionsim.mavlink.MavControllerConfig;
+import org.collisionsim.mission.InputException;
+import org.collisionsim.mission.MissionItem;
+import org.collisionsim.report.ReportWriter;
+import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.VehicleBackend;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.emulator.EmulatorOptions;
+import org.collisionsim.vehicle.sitl.SitlBackend;
+
+/** Assembles one run from a {@link RunSpec} (clock, backend, controller, protocol), runs it and writes its results. */
+public final class Runner {
+
+    /** The SITL defaults file, in config/. */
+    public static final String SITL_DEFAULTS = "sitl-defaults.parm";
+
+    private final ReportWriter writer = new ReportWriter();
+
+    public RunResult run(RunSpec spec, ExperimentListener listener) throws InputException, IOException {
+        SimClock clock = new ScaledClock(spec.experiment().speedup());
+        try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
+             VehicleBackend backend = backend(spec, clock);
+             MavController controller = new MavController(clock, MavControllerConfig.defaults())) {
+            controller.start();
+            Utm utm = Utm.containing(spec.scenario().mission(1).start());
+            Avoidance avoidance = spec.protocolOn()
+                    ? new ProtocolAvoidance(spec.protocol(), spec.link(), spec.experiment().seed(), scheduler, utm,
+                    uploads(spec), listener)
+                    : new NoAvoidance();
+            Experiment experiment = new Experiment(spec.scenario(), spec.experiment(), clock, scheduler, backend,
+                    controller, avoidance, CollisionCheck.of(spec.protocol()), spec.protocol().collisionCheckPeriod(),
+                    spec.collisions(), listener);
+            RunResult result = experiment.run();
+            writer.write(result, spec.outDir());
+            return result;
+        }
+    }
+
+    private static Map<Integer, List<MissionItem>> uploads(RunSpec spec) {
+        Map<Integer, List<MissionItem>> m = new LinkedHashMap<>();
+        for (int id = 1; id <= spec.experiment().drones(); id++) {
+            m.put(id, Experiment.upload(spec.scenario().mission(id)));
+        }
+        return m;
+    }
+
+    private static VehicleBackend backend(RunSpec spec, SimClock clock) throws InputException {
+        return switch (spec.backend()) {
+            case EmulatedBackend.NAME -> new EmulatedBackend(clock, EmulatorOptions.arduCopter357());
+            case "sitl" -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS), spec.outDir(),
+                    spec.experiment().speedup());
+            default -> throw new InputException("--backend: unknown backend '" + spec.backend()
+                    + "' (emulated, sitl)");
+        };
+    }
+}
