@@ -1,0 +1,49 @@
+package org.collisionsim.vehicle.emulator;
+
+import java.time.Duration;
+
+/**
+ * How an emulated copter differs between firmware generations and set-ups. Defaults behave like ArduCopter
+ * V3.5.7 SITL.
+ *
+ * @param gpsWarmup          simulated time from boot until the EKF reports a usable absolute position
+ * @param supportsDoSetMode  whether COMMAND_LONG DO_SET_MODE is accepted (Copter 3.6+) or answered UNSUPPORTED (3.5)
+ * @param requestsMissionInt whether mission upload asks with MISSION_REQUEST_INT (4.x) or MISSION_REQUEST (3.5)
+ * @param systemId           MAVLink system id (SITL: 1 for every instance)
+ */
+public record EmulatorOptions(Duration gpsWarmup, boolean supportsDoSetMode, boolean requestsMissionInt, int systemId) {
+
+    public EmulatorOptions {
+        if (gpsWarmup.isNegative()) {
+            throw new IllegalArgumentException("negative GPS warm-up: " + gpsWarmup);
+        }
+        if (systemId < 1 || systemId > 255) {
+            throw new IllegalArgumentException("system id outside 1..255: " + systemId);
+        }
+    }
+
+    public static EmulatorOptions arduCopter357() {
+        return new EmulatorOptions(Duration.ofSeconds(35), false, false, 1);
+    }
+
+    /** Newer firmware: DO_SET_MODE supported, missions requested with MISSION_REQUEST_INT. */
+    public static EmulatorOptions arduCopter4() {
+        return new EmulatorOptions(Duration.ofSeconds(35), true, true, 1);
+    }
+
+    public EmulatorOptions withGpsWarmup(Duration d) {
+        return new EmulatorOptions(d, supportsDoSetMode, requestsMissionInt, systemId);
+    }
+
+    public EmulatorOptions withSupportsDoSetMode(boolean b) {
+        return new EmulatorOptions(gpsWarmup, b, requestsMissionInt, systemId);
+    }
+
+    public EmulatorOptions withRequestsMissionInt(boolean b) {
+        return new EmulatorOptions(gpsWarmup, supportsDoSetMode, b, systemId);
+    }
+
+    public EmulatorOptions withSystemId(int id) {
+        return new EmulatorOptions(gpsWarmup, supportsDoSetMode, requestsMissionInt, id);
+    }
+}
