@@ -1,0 +1,520 @@
+package org.collisionsim.vehicle.emulator;
+
+import io.dronefleet.mavlink.MavlinkMessage;
+import java.io.IOException;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.PortUnreachableException;
+import java.net.SocketAddress;
+import java.nio.ByteBuffer;
+import java.nio.channels.ClosedSelectorException;
+import java.nio.channels.DatagramChannel;
+import java.nio.channels.SelectionKey;
+import java.nio.channels.Selector;
+import java.nio.channels.ServerSocketChannel;
+import java.nio.channels.SocketChannel;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Queue;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.concurrent.atomic.AtomicLong;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.geo.GeoPoint;
+import org.collisionsim.mavlink.DroneState;
+
+/**
+ * Runs many {@link EmulatedCopter}s, each behind its own real socket, on ONE thread: it waits on a NIO selector
+ * for every copter's socket and, every 20 ms of wall time, advances every copter to {@code clock.nanos()} and
+ * sends what they queued. The copters are touched only by that thread, so the pure model needs no locks.
+ */
+public final class EmulatorHost implements AutoCloseable {
+
+    /** SITL instance i serves TCP 5760 + 10·i. */
+    public static final int SITL_BASE_PORT = 5760;
+    private static final long TICK_WALL_NANOS = 20_000_000L;
+    private static final int MAX_DATAGRAM = 65_536;
+    /** A TCP client that stops reading loses telemetry beyond this, as a full socket buffer would. */
+    private static final int MAX_PENDING_TCP_BYTES = 256 * 1024;
+    private static final long CALL_TIMEOUT_SECONDS = 5;
+
+    private final SimClock clock;
+    private final EmulatorOptions options;
+    private final Selector selector;
+    private final Thread thread;
+    private final Queue<Runnable> tasks = new ConcurrentLinkedQueue<>();
+    private final List<Entry> copters = new ArrayList<>();
+    private final ByteBuffer readBuffer = ByteBuffer.allocate(MAX_DATAGRAM);
+    private final AtomicLong badFramesOfClosed = new AtomicLong();
+    private volatile boolean closed;
+
+    public EmulatorHost(SimClock clock, EmulatorOptions options) throws IOException {
+        this.clock = clock;
+        this.options = options;
+        this.selector = Selector.open();
+        this.thread = new Thread(this::loop, "emulator-host");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Where SITL's instance for this drone (1-based; instance droneId − 1) listens: 127.0.0.1:5760 + 10·(id − 1). */
+    public static InetSocketAddress sitlTcpAddress(int droneId) {
+        return new InetSocketAddress(InetAddress.getLoopbackAddress(), SITL_BASE_PORT + 10 * (droneId - 1));
+    }
+
+    /**
+     * A copter on a UDP socket bound to 127.0.0.1 (ephemeral port) that sends to the controller, and answers
+     * whoever last sent to it, as MAVProxy's {@code --out} link does.
+     */
+    public HostedCopter addUdp(GeoPoint home, double headingDeg, InetSocketAddress controller) throws IOException {
+        DatagramChannel channel = DatagramChannel.open();
+        try {
+            channel.bind(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
+            channel.configureBlocking(false);
+            UdpCopter c = new UdpCopter(home, headingDeg, channel, controller);
+            onLoop(() -> {
+                c.key = channel.register(selector, SelectionKey.OP_READ, c);
+                copters.add(c);
+                return null;
+            });
+            return c;
+        } catch (IOException | RuntimeException e) {
+            channel.close();
+            throw e;
+        }
+    }
+
+    /**
+     * A copter listening on TCP like a SITL instance; one client at a time, a new client is accepted after the
+     * previous one disconnects. The copter keeps flying (and its stream rates) across clients.
+     */
+    public HostedCopter serveTcp(int droneId, GeoPoint home, double headingDeg, InetSocketAddress bind)
+            throws IOException {
+        ServerSocketChannel server = ServerSocketChannel.open();
+        try {
+            server.bind(bind);
+            server.configureBlocking(false);
+            TcpCopter c = new TcpCopter(droneId, home, headingDeg, server);
+            onLoop(() -> {
+                c.serverKey = server.register(selector, SelectionKey.OP_ACCEPT, c);
+                copters.add(c);
+                return null;
+            });
+            return c;
+        } catch (IOException | RuntimeException e) {
+            server.close();
+            throw new IOException("cannot serve drone " + droneId + " on TCP " + bind + ": " + e.getMessage(), e);
+        }
+    }
+
+    public int copterCount() {
+        try {
+            return onLoop(copters::size);
+        } catch (IOException e) {
+            return 0;
+        }
+    }
+
+    /** Bad frames received by all copters, closed ones included. */
+    public long badFrames() {
+        try {
+            return badFramesOfClosed.get() + onLoop(() -> copters.stream().mapToLong(c -> c.codec.badFrames()).sum());
+        } catch (IOException e) {
+            return badFramesOfClosed.get();
+        }
+    }
+
+    /** Closes every copter's socket and stops the thread. */
+    @Override
+    public void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        selector.wakeup();
+        try {
+            thread.join(TimeUnit.SECONDS.toMillis(CALL_TIMEOUT_SECONDS));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    // ---------------------------------------------------------------- the loop thread
+
+    private interface LoopCall<T> {
+        T call() throws IOException;
+    }
+
+    /** Runs a call on the loop thread and waits for it (copters and the selector belong to that thread). */
+    private <T> T onLoop(LoopCall<T> call) throws IOException {
+        if (Thread.currentThread() == thread) {
+            return call.call();
+        }
+        if (closed) {
+            throw new IOException("emulator host is closed");
+        }
+        CompletableFuture<T> result = new CompletableFuture<>();
+        tasks.add(() -> {
+            try {
+                result.complete(call.call());
+            } catch (IOException | RuntimeException e) {
+                result.completeExceptionally(e);
+            }
+        });
+        selector.wakeup();
+        try {
+            return result.get(CALL_TIMEOUT_SECONDS, TimeUnit.SECONDS);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof IOException io) {
+                throw io;
+            }
+            throw new IOException(e.getCause());
+        } catch (TimeoutException e) {
+            throw new IOException("emulator host did not answer within " + CALL_TIMEOUT_SECONDS + " s");
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IOException("interrupted", e);
+        }
+    }
+
+    private void loop() {
+        long nextTick = System.nanoTime();
+        try {
+            while (!closed) {
+                long waitMs = Math.max(1, TimeUnit.NANOSECONDS.toMillis(nextTick - System.nanoTime()));
+                selector.select(waitMs);
+                for (Runnable r; (r = tasks.poll()) != null; ) {
+                    r.run();
+                }
+                for (SelectionKey key : selector.selectedKeys()) {
+                    ((Entry) key.attachment()).onReady(key);
+                }
+                selector.selectedKeys().clear();
+                long wall = System.nanoTime();
+                if (wall >= nextTick) {
+                    tick();
+                    // after a stall, skip ticks rather than bursting: the copters integrate any interval
+                    nextTick = Math.max(nextTick + TICK_WALL_NANOS, wall);
+                }
+            }
+        } catch (IOException | ClosedSelectorException e) {
+            System.err.println("warning: emulator host stopped: " + e);
+        } finally {
+            for (Entry c : new ArrayList<>(copters)) {
+                c.shutDown(null);
+            }
+            try {
+                selector.close();
+            } catch (IOException e) {
+                System.err.println("warning: emulator selector did not close: " + e);
+            }
+            for (Runnable r; (r = tasks.poll()) != null; ) {
+                r.run();
+            }
+        }
+    }
+
+    private void tick() {
+        long now = clock.nanos();
+        for (Entry c : new ArrayList<>(copters)) {
+            try {
+                c.copter.advanceTo(now);
+                c.flush();
+                c.state = c.copter.snapshot();
+            } catch (RuntimeException e) {
+                c.shutDown("emulated copter failed: " + e);
+            }
+        }
+    }
+
+    /** One copter, its codec and socket(s); every method except the HostedCopter ones runs on the loop thread. */
+    private abstract class Entry implements HostedCopter {
+        final EmulatedCopter copter;
+        final MavlinkFrameCodec codec = new MavlinkFrameCodec();
+        final CompletableFuture<String> died = new CompletableFuture<>();
+        volatile DroneState state;
+        private boolean shut;
+
+        Entry(GeoPoint home, double headingDeg) {
+            copter = new EmulatedCopter(home, headingDeg, options, clock.nanos());
+            state = copter.snapshot();
+        }
+
+        abstract void onReady(SelectionKey key);
+
+        /** Sends one encoded frame to the current peer, if any. */
+        abstract void send(byte[] frame) throws IOException;
+
+        abstract void closeSockets();
+
+        void received(byte[] data, int length) {
+            for (MavlinkMessage<?> m : codec.decode(data, 0, length)) {
+                copter.handle(m.getOriginSystemId(), m.getOriginComponentId(), m.getPayload(), clock.nanos());
+            }
+            flush();
+        }
+
+        void flush() {
+            for (Object payload : copter.drainOutgoing()) {
+                try {
+                    send(codec.encode(copter.systemId(), copter.componentId(), payload));
+                } catch (PortUnreachableException e) {
+                    // nobody listens at the controller's address yet: datagrams are lost, as with SITL
+                } catch (IOException e) {
+                    shutDown("socket failed: " + e.getMessage());
+                    return;
+                }
+            }
+        }
+
+        /** Removes the copter; a reason completes {@link #died()}, null is a normal close. */
+        void shutDown(String reason) {
+            if (shut) {
+                return;
+            }
+            shut = true;
+            copters.remove(this);
+            badFramesOfClosed.addAndGet(codec.badFrames());
+            closeSockets();
+            if (reason != null) {
+                died.complete(reason);
+            }
+        }
+
+        @Override
+        public CompletableFuture<String> died() {
+            return died;
+        }
+
+        @Override
+        public DroneState state() {
+            return state;
+        }
+
+        @Override
+        public long badFrames() {
+            try {
+                return onLoop(codec::badFrames);
+            } catch (IOException e) {
+                return codec.badFrames();
+            }
+        }
+
+        @Override
+        public void close() {
+            if (closed) {
+                return;
+            }
+            try {
+                onLoop(() -> {
+                    shutDown(null);
+                    return null;
+                });
+            } catch (IOException e) {
+                System.err.println("warning: emulated copter did not close cleanly: " + e.getMessage());
+            }
+        }
+    }
+
+    private final class UdpCopter extends Entry {
+        private final DatagramChannel channel;
+        private final InetSocketAddress local;
+        private SocketAddress peer;
+        SelectionKey key;
+
+        UdpCopter(GeoPoint home, double headingDeg, DatagramChannel channel, InetSocketAddress controller)
+                throws IOException {
+            super(home, headingDeg);
+            this.channel = channel;
+            this.local = (InetSocketAddress) channel.getLocalAddress();
+            this.peer = controller;
+        }
+
+        @Override
+        public InetSocketAddress localAddress() {
+            return local;
+        }
+
+        @Override
+        void onReady(SelectionKey k) {
+            try {
+                while (true) {
+                    readBuffer.clear();
+                    SocketAddress from = channel.receive(readBuffer);
+                    if (from == null) {
+                        return;
+                    }
+                    peer = from;
+                    received(readBuffer.array(), readBuffer.position());
+                }
+            } catch (PortUnreachableException e) {
+                // an ICMP echo of an earlier datagram: not a failure of this socket
+            } catch (IOException e) {
+                shutDown("UDP socket failed: " + e.getMessage());
+            }
+        }
+
+        @Override
+        void send(byte[] frame) throws IOException {
+            if (peer != null) {
+                channel.send(ByteBuffer.wrap(frame), peer);
+            }
+        }
+
+        @Override
+        void closeSockets() {
+            if (key != null) {
+                key.cancel();
+            }
+            try {
+                channel.close();
+            } catch (IOException e) {
+                System.err.println("warning: UDP socket did not close: " + e.getMessage());
+            }
+        }
+    }
+
+    private final class TcpCopter extends Entry {
+        private final int droneId;
+        private final ServerSocketChannel server;
+        private final InetSocketAddress local;
+        private final ArrayDeque<ByteBuffer> pendingOut = new ArrayDeque<>();
+        private int pendingBytes;
+        SelectionKey serverKey;
+        private SocketChannel client;
+        private SelectionKey clientKey;
+
+        TcpCopter(int droneId, GeoPoint home, double headingDeg, ServerSocketChannel server) throws IOException {
+            super(home, headingDeg);
+            this.droneId = droneId;
+            this.server = server;
+            this.local = (InetSocketAddress) server.getLocalAddress();
+        }
+
+        @Override
+        public InetSocketAddress localAddress() {
+            return local;
+        }
+
+        @Override
+        void onReady(SelectionKey k) {
+            if (k == serverKey) {
+                accept();
+                return;
+            }
+            if (!k.isValid()) {
+                return;
+            }
+            if (k.isWritable()) {
+                writePending();
+            }
+            if (k.isValid() && k.isReadable()) {
+                readClient();
+            }
+        }
+
+        private void accept() {
+            try {
+                SocketChannel c = server.accept();
+                if (c == null) {
+                    return;
+                }
+                c.configureBlocking(false);
+                client = c;
+                clientKey = c.register(selector, SelectionKey.OP_READ, this);
+                serverKey.interestOps(0);
+            } catch (IOException e) {
+                shutDown("TCP server of drone " + droneId + " failed: " + e.getMessage());
+            }
+        }
+
+        private void readClient() {
+            try {
+                while (client != null) {
+                    readBuffer.clear();
+                    int n = client.read(readBuffer);
+                    if (n < 0) {
+                        dropClient();
+                        return;
+                    }
+                    if (n == 0) {
+                        return;
+                    }
+                    received(readBuffer.array(), n);
+                }
+            } catch (IOException e) {
+                dropClient();
+            }
+        }
+
+        @Override
+        void send(byte[] frame) {
+            if (client == null) {
+                return;
+            }
+            if (pendingBytes + frame.length > MAX_PENDING_TCP_BYTES) {
+                return;
+            }
+            pendingOut.add(ByteBuffer.wrap(frame));
+            pendingBytes += frame.length;
+            writePending();
+        }
+
+        private void writePending() {
+            try {
+                while (client != null && !pendingOut.isEmpty()) {
+                    ByteBuffer b = pendingOut.peek();
+                    int n = client.write(b);
+                    pendingBytes -= n;
+                    if (b.hasRemaining()) {
+                        clientKey.interestOps(SelectionKey.OP_READ | SelectionKey.OP_WRITE);
+                        return;
+                    }
+                    pendingOut.poll();
+                }
+                if (clientKey != null && clientKey.isValid()) {
+                    clientKey.interestOps(SelectionKey.OP_READ);
+                }
+            } catch (IOException e) {
+                dropClient();
+            }
+        }
+
+        /** The client went away: the copter keeps flying and waits for the next one. */
+        private void dropClient() {
+            if (client == null) {
+                return;
+            }
+            clientKey.cancel();
+            try {
+                client.close();
+            } catch (IOException e) {
+                System.err.println("warning: TCP client socket did not close: " + e.getMessage());
+            }
+            client = null;
+            clientKey = null;
+            pendingOut.clear();
+            pendingBytes = 0;
+            if (serverKey.isValid()) {
+                serverKey.interestOps(SelectionKey.OP_ACCEPT);
+            }
+        }
+
+        @Override
+        void closeSockets() {
+            dropClient();
+            if (serverKey != null) {
+                serverKey.cancel();
+            }
+            try {
+                server.close();
+            } catch (IOException e) {
+                System.err.println("warning: TCP server socket did not close: " + e.getMessage());
+            }
+        }
+    }
+}
