@@ -10,6 +10,8 @@ import java.util.List;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mavlink.CopterMode;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 
 /** The emulator against the figures measured on the real ArduCopter V3.5.7 SITL (SPEC §5 and §9). */
 class EmulatedCopterFidelityTest {
@@ -53,14 +55,25 @@ class EmulatedCopterFidelityTest {
         assertThat(f.topSpeedMps()).isCloseTo(10.08, withPercentage(5));
     }
 
-    @Test
-    void battery1WithoutAvoidanceMatchesSitl() {
-        Flight d1 = fly(CopterHarness.HOME, TARGET, 5, 10);
-        Flight d2 = fly(new GeoPoint(39.48678405952241, -0.3412982989545824, 10),
-                new GeoPoint(39.47327648876747, -0.3415143406128095, 10), 5, 10);
-        System.out.printf("battery test 1 at 5 m: drone 1 %.1f s, drone 2 %.1f s from AUTO to disarmed%n",
-                d1.autoToDisarmS(), d2.autoToDisarmS());
-        assertThat(d1.autoToDisarmS()).isCloseTo(174, withPercentage(10));
-        assertThat(d2.autoToDisarmS()).isCloseTo(174, withPercentage(10));
+    /** SPEC §9 second table: take-off to 5 m, AUTO, LAND; SITL seconds from the start of AUTO to disarmed. */
+    @ParameterizedTest(name = "battery test {0} drone {1}")
+    @CsvSource({
+        "1, 1, -0.349832986208919, 39.48002291664762, -0.3323858446839183, 39.47987251755895, 10, 174",
+        "1, 2, -0.3412982989545824, 39.48678405952241, -0.3415143406128095, 39.47327648876747, 10, 174",
+        "2, 1, -0.34888297714526, 39.4837081827146, -0.3324118588025864, 39.47928256003704, 10, 174",
+        "2, 2, -0.3324118588025864, 39.47928256003704, -0.34888297714526, 39.4837081827146, 10, 174",
+        "3, 1, -0.3433909417208917, 39.48170738501614, -0.333153304173787, 39.47877694179415, 5, 206",
+        "3, 2, -0.3501843261128411, 39.48365486619155, -0.3338898583676667, 39.4789786696093, 10, 173",
+        "4, 1, -0.347882127992527, 39.48295200366152, -0.3314736140643575, 39.47838939809228, 10, 174",
+        "4, 2, -0.3483561201909657, 39.48155371269473, -0.3310495978325404, 39.47992312749467, 10, 174",
+        "5, 1, -0.347882127992527, 39.48295200366152, -0.3314736140643575, 39.47838939809228, 10, 173",
+        "5, 2, -0.3310495978325404, 39.47992312749467, -0.3483561201909657, 39.48155371269473, 10, 173",
+    })
+    void batteryWithoutAvoidanceMatchesSitl(int test, int drone, double lon1, double lat1, double lon2, double lat2,
+                                            float speedMps, double sitlSeconds) {
+        Flight f = fly(new GeoPoint(lat1, lon1, 10), new GeoPoint(lat2, lon2, 10), 5, speedMps);
+        System.out.printf("battery test %d drone %d: %.1f s from AUTO to disarmed (SITL %.0f s)%n",
+                test, drone, f.autoToDisarmS(), sitlSeconds);
+        assertThat(f.autoToDisarmS()).isCloseTo(sitlSeconds, withPercentage(10));
     }
 }
