@@ -81,6 +81,21 @@ public final class EmulatedCopter {
     private static final int[] STREAMS = {STREAM_EXTENDED_STATUS, STREAM_POSITION, STREAM_EXTRA1, STREAM_EXTRA2,
             STREAM_EXTRA3};
     private static final int MAX_STREAM_HZ = 50;
+    private static final int GCS_SYSTEM_ID = 255;
+    private static final int GCS_COMPONENT_ID = 190;
+    private static final int FRAME_GLOBAL_INT = 5;
+    private static final int CMD_NAV_LOITER_UNLIM = 17;
+    private static final int CMD_NAV_SPLINE_WAYPOINT = 82;
+    /** MAV_CMD values above this are not navigation commands. */
+    private static final int CMD_NAV_LAST = 95;
+    private static final int CMD_DO_SET_MODE = 176;
+    private static final int CMD_MISSION_START = 300;
+    private static final int CMD_COMPONENT_ARM_DISARM = 400;
+    private static final int MODE_FLAG_CUSTOM_MODE_ENABLED = 1;
+    private static final int MODE_FLAG_GUIDED_ENABLED = 8;
+    private static final int MODE_FLAG_STABILIZE_ENABLED = 16;
+    private static final int MODE_FLAG_MANUAL_INPUT_ENABLED = 64;
+    private static final int MODE_FLAG_SAFETY_ARMED = 128;
 
     private enum Vertical { PILOT, ALTITUDE, DESCEND }
 
@@ -1082,20 +1097,4 @@ public final class EmulatedCopter {
     private void statusText(String text) {
         outgoing.add(Statustext.builder().severity(MavSeverity.MAV_SEVERITY_CRITICAL).text(text).build());
     }
-
-    private static final int GCS_SYSTEM_ID = 255;
-    private static final int GCS_COMPONENT_ID = 190;
-    private static final int FRAME_GLOBAL_INT = 5;
-    private static final int CMD_NAV_LOITER_UNLIM = 17;
-    private static final int CMD_NAV_SPLINE_WAYPOINT = 82;
-    /** MAV_CMD values above this are not navigation commands. */
-    private static final int CMD_NAV_LAST = 95;
-    private static final int CMD_DO_SET_MODE = 176;
-    private static final int CMD_MISSION_START = 300;
-    private static final int CMD_COMPONENT_ARM_DISARM = 400;
-    private static final int MODE_FLAG_CUSTOM_MODE_ENABLED = 1;
-    private static final int MODE_FLAG_GUIDED_ENABLED = 8;
-    private static final int MODE_FLAG_STABILIZE_ENABLED = 16;
-    private static final int MODE_FLAG_MANUAL_INPUT_ENABLED = 64;
-    private static final int MODE_FLAG_SAFETY_ARMED = 128;
 }
