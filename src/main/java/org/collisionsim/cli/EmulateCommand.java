@@ -1,0 +1,88 @@
+package org.collisionsim.cli;
+
+import java.util.Collections;
+import java.util.List;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import org.collisionsim.clock.ScaledClock;
+import org.collisionsim.geo.GeoPoint;
+import org.collisionsim.mission.InputException;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.emulator.EmulatorHost;
+import org.collisionsim.vehicle.emulator.EmulatorOptions;
+import org.collisionsim.vehicle.emulator.HostedCopter;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code collisionsim emulate}: N emulated drones served where SITL would serve them (TCP 5760 + 10·n), so MAVProxy,
+ * QGroundControl or a pymavlink script can fly them as they would fly SITL.
+ */
+@Command(name = "emulate", mixinStandardHelpOptions = true,
+        description = "Serve N emulated ArduCopter drones on TCP 127.0.0.1:5760+10*n (n = 0..N-1, like SITL -I n) "
+                + "until interrupted.")
+final class EmulateCommand implements Callable<Integer> {
+
+    @Option(names = "--drones", paramLabel = "N", defaultValue = "1", description = "How many (default 1).")
+    int drones;
+
+    @Option(names = "--home", paramLabel = "lat,lon,alt,yaw", required = true,
+            description = "Start position of every drone, as SITL's --home.")
+    String home;
+
+    @Option(names = "--speedup", paramLabel = "S", defaultValue = "1",
+            description = "Simulated seconds per wall second (default 1).")
+    double speedup;
+
+    @Override
+    public Integer call() throws Exception {
+        if (drones < 1 || drones > 255) {
+            throw new InputException("--drones: must be 1..255 (SITL instance ports), got " + drones);
+        }
+        if (!(speedup > 0) || Double.isInfinite(speedup)) {
+            throw new InputException("--speedup: must be a positive number, got " + speedup);
+        }
+        double[] h = parseHome(home);
+        GeoPoint start = new GeoPoint(h[0], h[1], h[2]);
+        CountDownLatch interrupted = new CountDownLatch(1);
+        try (EmulatedBackend backend = new EmulatedBackend(new ScaledClock(speedup),
+                EmulatorOptions.arduCopter357())) {
+            List<HostedCopter> served = backend.serveTcp(Collections.nCopies(drones, start),
+                    Collections.nCopies(drones, h[3]));
+            Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+                served.forEach(HostedCopter::close);
+                interrupted.countDown();
+            }, "emulate-shutdown"));
+            for (int n = 1; n <= drones; n++) {
+                System.out.println("drone " + n + ": MAVLink on tcp:" + EmulatorHost.sitlTcpAddress(n).getHostString()
+                        + ":" + EmulatorHost.sitlTcpAddress(n).getPort());
+            }
+            System.out.println("serving " + drones + " emulated drone(s) at " + start + ", speed-up " + speedup
+                    + "; Ctrl-C to stop");
+            interrupted.await();
+        }
+        return 0;
+    }
+
+    static double[] parseHome(String text) throws InputException {
+        String[] parts = text.split(",");
+        if (parts.length != 4) {
+            throw new InputException("--home: expected lat,lon,alt,yaw, got '" + text + "'");
+        }
+        double[] v = new double[4];
+        for (int i = 0; i < 4; i++) {
+            try {
+                v[i] = Double.parseDouble(parts[i].trim());
+            } catch (NumberFormatException e) {
+                throw new InputException("--home: '" + parts[i] + "' is not a number");
+            }
+            if (!Double.isFinite(v[i])) {
+                throw new InputException("--home: '" + parts[i] + "' is not a finite number");
+            }
+        }
+        if (Math.abs(v[0]) > 90 || Math.abs(v[1]) > 180) {
+            throw new InputException("--home: latitude must be in [-90, 90] and longitude in [-180, 180]");
+        }
+        return v;
+    }
+}
