@@ -27,6 +27,9 @@ public interface Avoidance extends AutoCloseable {
 
     int risksSolved(int droneId);
 
+    /** Whether the protocol is holding this drone out of its mission now (a stop is then not a stall). */
+    boolean isHolding(int droneId);
+
     boolean emergencyLanded(int droneId);
 
     BeaconStats beaconStats();

@@ -159,7 +159,9 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
 
     @Override
     public void moveTo(UtmPoint safePoint) {
-        report("move aside", drone.moveTo(utm.toGeo(safePoint)));
+        // A guided go-to is only obeyed in GUIDED; the drone was stopped in LOITER.
+        report("move aside", drone.setMode(CopterMode.GUIDED)
+                .thenCompose(r -> r.ok() ? drone.moveTo(utm.toGeo(safePoint)) : CompletableFuture.completedFuture(r)));
     }
 
     @Override

@@ -115,6 +115,11 @@ final class DroneRun implements DroneListener {
         return waypointsReached;
     }
 
+    /** Counts as progress: the protocol holds the drone on purpose. */
+    void progressed(long nowNanos) {
+        progressNanos = nowNanos;
+    }
+
     long progressNanos() {
         return progressNanos;
     }

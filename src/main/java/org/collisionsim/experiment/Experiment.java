@@ -222,7 +222,9 @@ public final class Experiment {
                 throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
             }
             for (DroneRun r : runs) {
-                if (!r.landed() && now - r.progressNanos() > config.stallTimeout().toNanos()) {
+                if (avoidance.isHolding(r.id)) {
+                    r.progressed(now);
+                } else if (!r.landed() && now - r.progressNanos() > config.stallTimeout().toNanos()) {
                     throw new RunAbort("drone " + r.id + " made no progress for " + config.stallTimeout().toSeconds()
                             + " s");
                 }

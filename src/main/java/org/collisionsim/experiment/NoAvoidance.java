@@ -46,6 +46,11 @@ public final class NoAvoidance implements Avoidance {
     }
 
     @Override
+    public boolean isHolding(int droneId) {
+        return false;
+    }
+
+    @Override
     public boolean emergencyLanded(int droneId) {
         return false;
     }

@@ -118,6 +118,12 @@ public final class ProtocolAvoidance implements Avoidance {
     }
 
     @Override
+    public boolean isHolding(int droneId) {
+        ProtocolState s = drone(droneId).detector().state();
+        return s != ProtocolState.NORMAL && s != ProtocolState.EMERGENCY_LAND;
+    }
+
+    @Override
     public boolean emergencyLanded(int droneId) {
         return drone(droneId).detector().state() == ProtocolState.EMERGENCY_LAND;
     }
