@@ -84,6 +84,11 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
             finish();
             return;
         }
+        if (landingAtEnd(s)) {
+            // Its beacons go on, so others keep clear of it, but a drone landing at the end of its mission
+            // takes no more orders: a stop would interrupt the landing.
+            return;
+        }
         TimedBeacon own = beaconing == null ? null : beaconing.lastSent();
         Map<Integer, TimedBeacon> neighbours = new java.util.HashMap<>();
         exchange.receivedFor(drone.id(), nowNanos)
@@ -95,6 +100,10 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
                     t.number(), t.from(), t.to(), detector.avoidingId() < 0 ? "done" : "drone "
                             + detector.avoidingId()), nowNanos / 1e9);
         }
+    }
+
+    private boolean landingAtEnd(DroneState s) {
+        return s.mode() == CopterMode.LAND || s.currentWaypoint() >= routeBySeq.size() - 1;
     }
 
     void finish() {
