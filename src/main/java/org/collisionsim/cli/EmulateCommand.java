@@ -39,9 +39,7 @@ final class EmulateCommand implements Callable<Integer> {
         if (drones < 1 || drones > 255) {
             throw new InputException("--drones: must be 1..255 (SITL instance ports), got " + drones);
         }
-        if (!(speedup > 0) || Double.isInfinite(speedup)) {
-            throw new InputException("--speedup: must be a positive number, got " + speedup);
-        }
+        FlightOptions.positive("--speedup", speedup);
         double[] h = parseHome(home);
         GeoPoint start = new GeoPoint(h[0], h[1], h[2]);
         CountDownLatch interrupted = new CountDownLatch(1);

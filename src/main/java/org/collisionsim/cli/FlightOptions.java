@@ -41,18 +41,18 @@ final class FlightOptions {
     Path protocolConfig;
 
     double speedup() throws InputException {
-        double s = speedup != null ? speedup : "sitl".equals(backend) ? 1 : 10;
-        if (!(s > 0) || Double.isInfinite(s)) {
-            throw new InputException("--speedup: must be a positive number, got " + s);
-        }
-        return s;
+        return positive("--speedup", speedup != null ? speedup : "sitl".equals(backend) ? 1 : 10);
     }
 
     double minAltitudeM() throws InputException {
-        if (!(minAltitudeM > 0) || Double.isInfinite(minAltitudeM)) {
-            throw new InputException("--min-altitude: must be a positive number of metres, got " + minAltitudeM);
+        return positive("--min-altitude", minAltitudeM);
+    }
+
+    static double positive(String option, double value) throws InputException {
+        if (!(value > 0) || Double.isInfinite(value)) {
+            throw new InputException(option + ": must be a positive number, got " + value);
         }
-        return minAltitudeM;
+        return value;
     }
 
     Path sitlBinary() throws InputException {
