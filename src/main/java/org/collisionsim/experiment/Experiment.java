@@ -99,7 +99,7 @@ public final class Experiment {
             enter(Phase.STARTING);
             startVehicles();
             awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.online() && r.drone.state().gpsReady());
-            avoidance.start(drones());
+            startAvoidance();
             event("every drone has a GPS fix; setting up missions");
             awaitCommands("setup", r -> r.drone.setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
             enter(Phase.READY_TO_FLY);
@@ -132,6 +132,14 @@ public final class Experiment {
         RunResult result = result(abortReason);
         shutDown();
         return result;
+    }
+
+    private void startAvoidance() throws RunAbort {
+        try {
+            avoidance.start(drones());
+        } catch (java.io.UncheckedIOException e) {
+            throw new RunAbort("the protocol did not start: " + e.getCause().getMessage());
+        }
     }
 
     private List<Drone> drones() {
