@@ -48,7 +48,8 @@ public final class Drone {
     private final SimClock clock;
     private final MavControllerConfig config;
     private final Consumer<byte[]> transport;
-    private final MavCodec codec = new MavCodec();
+    private final MavCodec codec = new MavCodec(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID,
+            MavCodec.Version.V1);
     private final CommandTracker tracker;
     private final Queue<Order<?>> requested = new ConcurrentLinkedQueue<>();
     private final List<DroneListener> listeners = new CopyOnWriteArrayList<>();

@@ -1,67 +1,117 @@
 package org.collisionsim.mavlink;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 
 /**
- * Cuts a byte stream (TCP reads, or datagrams) into whole MAVLink 1/2 frames, keeping a partial frame until its
- * rest arrives. Needed because the codec's own reader consumes a partial frame at end of input and loses it.
- * Bytes before a start marker are skipped and counted.
+ * Cuts a byte stream (TCP reads, or datagrams, which SITL may cut mid-frame) into whole MAVLink 1/2 frames and
+ * keeps a partial frame until its rest arrives: dronefleet's reader loses a partial frame at end of input.
+ * Frames are handed over in place, without copying. A frame the sink rejects is rescanned from its second
+ * byte, since its length byte may be the corrupt one. Counts what is lost: each rejected frame (not those
+ * found inside one already counted) and each run of bytes outside any frame. One thread feeds it.
  */
 final class FrameSplitter {
 
-    private static final int MAGIC_V1 = 0xFE;
-    private static final int MAGIC_V2 = 0xFD;
-    private static final int SIGNED_FLAG = 0x01;
-    private static final int SIGNATURE_LENGTH = 13;
-
-    private byte[] buf = new byte[512];
-    private int len;
-    private long skippedBytes;
-
-    /** Appends bytes and returns the frames now complete, in order. */
-    List<byte[]> feed(byte[] data, int off, int count) {
-        if (len + count > buf.length) {
-            buf = Arrays.copyOf(buf, Math.max(buf.length * 2, len + count));
-        }
-        System.arraycopy(data, off, buf, len, count);
-        len += count;
-        List<byte[]> frames = new ArrayList<>();
-        int pos = 0;
-        while (pos < len) {
-            int magic = buf[pos] & 0xFF;
-            if (magic != MAGIC_V1 && magic != MAGIC_V2) {
-                pos++;
-                skippedBytes++;
-                continue;
-            }
-            int frameLength = frameLength(pos);
-            if (frameLength < 0 || pos + frameLength > len) {
-                break; // the rest of this frame has not arrived yet
-            }
-            frames.add(Arrays.copyOfRange(buf, pos, pos + frameLength));
-            pos += frameLength;
-        }
-        System.arraycopy(buf, pos, buf, 0, len - pos);
-        len -= pos;
-        return frames;
+    /** Takes one candidate frame, valid only during the call; false if it is no valid frame after all. */
+    interface FrameSink {
+        boolean accept(byte[] buf, int off, int length);
     }
 
-    /** Total length of the frame starting at {@code pos}, or -1 while its header is incomplete. */
-    private int frameLength(int pos) {
-        if (pos + 3 > len) {
+    static final int MAX_FRAME_LENGTH = 280;
+    static final int STX_V1 = 0xFE;
+    private static final int STX_V2 = 0xFD;
+    private static final int V1_OVERHEAD = 8;
+    private static final int V2_OVERHEAD = 12;
+    private static final int V2_SIGNED_FLAG = 0x01;
+    private static final int V2_SIGNATURE_LENGTH = 13;
+
+    private final FrameSink sink;
+    private byte[] pending = new byte[2 * MAX_FRAME_LENGTH];
+    private int pendingLength;
+    /** How many of the pending bytes belong to a rejected frame already counted. */
+    private int rejectedCarry;
+    /** The last byte scanned was skipped garbage: more garbage continues the same (counted) run. */
+    private boolean inGarbage;
+    // written by the feeding thread only, read by anyone for statistics
+    private volatile long dropped;
+
+    FrameSplitter(FrameSink sink) {
+        this.sink = sink;
+    }
+
+    /** Adds bytes and passes every frame now complete to the sink, in order. */
+    void feed(byte[] data, int off, int count) {
+        if (pendingLength == 0) {
+            // the usual case (whole frames per read): scan the caller's bytes, keep only a partial tail
+            int used = scan(data, off, off + count);
+            keep(data, used, off + count - used);
+            return;
+        }
+        if (pendingLength + count > pending.length) {
+            pending = Arrays.copyOf(pending, Math.max(pending.length * 2, pendingLength + count));
+        }
+        System.arraycopy(data, off, pending, pendingLength, count);
+        pendingLength += count;
+        int used = scan(pending, 0, pendingLength);
+        keep(pending, used, pendingLength - used);
+    }
+
+    /** Frames rejected by the sink plus runs of garbage. */
+    long dropped() {
+        return dropped;
+    }
+
+    /** Passes the whole frames in buf[start, end) to the sink; returns where the unfinished rest begins. */
+    private int scan(byte[] buf, int start, int end) {
+        int rejectedEnd = start + rejectedCarry;
+        int pos = start;
+        while (pos < end) {
+            int stx = buf[pos] & 0xFF;
+            if (stx != STX_V1 && stx != STX_V2) {
+                if (pos >= rejectedEnd) {
+                    if (!inGarbage) {
+                        dropped++;
+                    }
+                    inGarbage = true;
+                }
+                pos++;
+                continue;
+            }
+            int length = frameLength(buf, pos, end);
+            if (length < 0 || pos + length > end) {
+                break; // the rest of this frame has not arrived yet
+            }
+            inGarbage = false;
+            if (sink.accept(buf, pos, length)) {
+                rejectedEnd = pos;
+                pos += length;
+            } else {
+                if (pos >= rejectedEnd) {
+                    dropped++;
+                }
+                rejectedEnd = Math.max(rejectedEnd, pos + length);
+                pos++;
+            }
+        }
+        rejectedCarry = Math.max(0, rejectedEnd - pos);
+        return pos;
+    }
+
+    /** Total length of the frame starting at pos, or -1 while its header is incomplete. */
+    private static int frameLength(byte[] buf, int pos, int end) {
+        if (pos + 3 > end) {
             return -1;
         }
         int payloadLength = buf[pos + 1] & 0xFF;
-        if ((buf[pos] & 0xFF) == MAGIC_V1) {
-            return 6 + payloadLength + 2;
+        if ((buf[pos] & 0xFF) == STX_V1) {
+            return payloadLength + V1_OVERHEAD;
         }
-        boolean signed = (buf[pos + 2] & SIGNED_FLAG) != 0;
-        return 10 + payloadLength + 2 + (signed ? SIGNATURE_LENGTH : 0);
+        boolean signed = (buf[pos + 2] & V2_SIGNED_FLAG) != 0;
+        return payloadLength + V2_OVERHEAD + (signed ? V2_SIGNATURE_LENGTH : 0);
     }
 
-    long skippedBytes() {
-        return skippedBytes;
+    /** The unfinished rest is shorter than one frame, so it always fits. */
+    private void keep(byte[] src, int from, int length) {
+        System.arraycopy(src, from, pending, 0, length); // arraycopy handles the overlap when src is pending
+        pendingLength = length;
     }
 }

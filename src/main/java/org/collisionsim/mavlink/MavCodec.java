@@ -8,101 +8,147 @@ import java.io.ByteArrayOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
 import java.util.List;
 
 /**
- * One drone's MAVLink codec: bytes in, messages out, and back. The dronefleet connection reads from a queue that
- * holds exactly one whole frame at a time, so its end-of-input always falls on a frame boundary; a frame it
- * rejects (bad CRC, unknown message) is counted as dropped instead of vanishing silently. Not thread-safe: the
- * I/O thread owns it.
+ * One link's MAVLink codec, used by both ends (controller and emulator): bytes in, messages out, and back.
+ * The dronefleet reader reads from a stream that holds exactly one whole frame at a time (cut by a
+ * {@link FrameSplitter}), so its end of input always falls on a frame boundary; a frame it rejects (bad CRC,
+ * unknown message) is counted as dropped instead of vanishing silently. Sends with this end's ids and the
+ * link's own sequence, in the MAVLink version the peer last spoke (as ArduPilot answers). Not
+ * thread-safe: the I/O thread owns it; the counters may be read from anywhere.
  */
-final class MavCodec {
+public final class MavCodec {
 
-    static final int GCS_SYSTEM_ID = 255;
-    static final int GCS_COMPONENT_ID = 190;
+    /** The MAVLink version to send in before anything has been heard from the peer. */
+    public enum Version { V1, V2 }
 
-    private final FrameSplitter splitter = new FrameSplitter();
+    /** MAVProxy's ids, which the controller uses too. */
+    public static final int GCS_SYSTEM_ID = 255;
+    public static final int GCS_COMPONENT_ID = 190;
+
+    private final int systemId;
+    private final int componentId;
+    private final FrameSplitter splitter = new FrameSplitter(this::decodeFrame);
     private final FrameInput input = new FrameInput();
-    private final ByteArrayOutputStream output = new ByteArrayOutputStream(300);
-    private final MavlinkConnection connection = MavlinkConnection.builder(input, output)
-            .defaultDialect(new ArdupilotmegaDialect())
-            .build();
+    private final ByteArrayOutputStream output = new ByteArrayOutputStream(FrameSplitter.MAX_FRAME_LENGTH);
+    /** Apart from the reader, so that restarting the reader keeps the link's sequence. */
+    private final MavlinkConnection writer = MavlinkConnection.create(InputStream.nullInputStream(), output);
+    private MavlinkConnection reader = newReader();
+    /** What the frames of the current {@link #decode} call gave; allocated only when there is one. */
+    private List<MavlinkMessage<?>> decoded = List.of();
+    private boolean sendV2;
     // written by the I/O thread only, read by anyone for statistics
     private volatile long received;
-    private volatile long dropped;
     private volatile long sent;
-    private boolean peerSpeaksV2;
 
-    /** Decodes every whole frame now available. */
-    List<MavlinkMessage<?>> decode(byte[] data, int off, int count) {
-        List<MavlinkMessage<?>> messages = new ArrayList<>();
-        long skippedBefore = splitter.skippedBytes();
-        for (byte[] frame : splitter.feed(data, off, count)) {
-            input.set(frame);
-            try {
-                MavlinkMessage<?> message = connection.next();
-                received++;
-                peerSpeaksV2 = message instanceof Mavlink2Message;
-                messages.add(message);
-            } catch (EOFException rejected) {
-                dropped++;
-            } catch (IOException e) {
-                throw new UncheckedIOException(e); // reading from memory cannot fail
-            }
-        }
-        if (splitter.skippedBytes() > skippedBefore) {
-            dropped++; // one run of garbage between frames
-        }
+    public MavCodec(int systemId, int componentId, Version untilPeerHeard) {
+        this.systemId = systemId;
+        this.componentId = componentId;
+        this.sendV2 = untilPeerHeard == Version.V2;
+    }
+
+    /** Adds received bytes (a TCP read or a datagram) and returns the messages they complete, in order. */
+    public List<MavlinkMessage<?>> decode(byte[] data, int off, int count) {
+        splitter.feed(data, off, count);
+        List<MavlinkMessage<?>> messages = decoded;
+        decoded = List.of();
         return messages;
     }
 
-    /** Encodes a message from the ground station, in the MAVLink version the drone last spoke. */
-    byte[] encode(Object payload) {
+    /** One frame carrying the payload. */
+    public byte[] encode(Object payload) {
         output.reset();
         try {
-            if (peerSpeaksV2) {
-                connection.send2(GCS_SYSTEM_ID, GCS_COMPONENT_ID, payload);
+            if (sendV2) {
+                writer.send2(systemId, componentId, payload);
             } else {
-                connection.send1(GCS_SYSTEM_ID, GCS_COMPONENT_ID, payload);
+                writer.send1(systemId, componentId, payload);
             }
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            throw new UncheckedIOException(e); // writing to memory cannot fail
         }
         sent++;
         return output.toByteArray();
     }
 
-    boolean peerSpeaksV2() {
-        return peerSpeaksV2;
-    }
-
-    long received() {
+    /** Frames decoded. */
+    public long received() {
         return received;
     }
 
-    long dropped() {
-        return dropped;
-    }
-
-    long sent() {
+    /** Frames encoded. */
+    public long sent() {
         return sent;
     }
 
-    /** A stream over the current frame that reports end of input once it is consumed. */
-    private static final class FrameInput extends InputStream {
-        private byte[] frame = new byte[0];
-        private int pos;
+    /** Frames rejected (bad CRC, unknown message) plus runs of bytes outside any frame. */
+    public long dropped() {
+        return splitter.dropped();
+    }
 
-        void set(byte[] f) {
-            frame = f;
-            pos = 0;
+    private boolean decodeFrame(byte[] buf, int off, int length) {
+        input.set(buf, off, length);
+        MavlinkMessage<?> message;
+        try {
+            message = reader.next();
+        } catch (EOFException rejected) {
+            return false; // dronefleet skipped the frame (bad CRC, unknown id) and ran out of input
+        } catch (IOException | RuntimeException e) {
+            // a payload it cannot read is as bad, and must not stop the I/O thread; its reader state is unknown
+            reader = newReader();
+            return false;
+        }
+        if (!isFrame(message, buf, off)) {
+            // dronefleet rejected the frame and found another inside it (a corrupt length byte), keeping the rest
+            // buffered: restart it, and let the splitter rescan so that inner frames come once and in order
+            reader = newReader();
+            return false;
+        }
+        received++;
+        sendV2 = message instanceof Mavlink2Message;
+        if (decoded.isEmpty()) {
+            decoded = new ArrayList<>(4);
+        }
+        decoded.add(message);
+        return true;
+    }
+
+    /**
+     * Whether the message came from the frame at buf[off] itself. Frames of one sender within a frame's length
+     * of each other have distinct sequence numbers, so the header identifies the frame.
+     */
+    private static boolean isFrame(MavlinkMessage<?> message, byte[] buf, int off) {
+        int header = (buf[off] & 0xFF) == FrameSplitter.STX_V1 ? off + 2 : off + 4;
+        return message.getSequence() == (buf[header] & 0xFF)
+                && message.getOriginSystemId() == (buf[header + 1] & 0xFF)
+                && message.getOriginComponentId() == (buf[header + 2] & 0xFF);
+    }
+
+    private MavlinkConnection newReader() {
+        return MavlinkConnection.builder(input, OutputStream.nullOutputStream())
+                .defaultDialect(new ArdupilotmegaDialect())
+                .build();
+    }
+
+    /** The bytes of the frame being decoded; end of input once they are read. */
+    private static final class FrameInput extends InputStream {
+        private byte[] buf = new byte[0];
+        private int pos;
+        private int end;
+
+        void set(byte[] b, int off, int length) {
+            buf = b;
+            pos = off;
+            end = off + length;
         }
 
         @Override
         public int read() {
-            return pos < frame.length ? frame[pos++] & 0xFF : -1;
+            return pos < end ? buf[pos++] & 0xFF : -1;
         }
 
         @Override
@@ -110,18 +156,18 @@ final class MavCodec {
             if (n == 0) {
                 return 0;
             }
-            if (pos >= frame.length) {
+            if (pos >= end) {
                 return -1;
             }
-            int k = Math.min(n, frame.length - pos);
-            System.arraycopy(frame, pos, b, off, k);
+            int k = Math.min(n, end - pos);
+            System.arraycopy(buf, pos, b, off, k);
             pos += k;
             return k;
         }
 
         @Override
         public int available() {
-            return frame.length - pos;
+            return end - pos;
         }
     }
 }

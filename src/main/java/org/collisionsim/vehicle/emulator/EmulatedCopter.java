@@ -40,6 +40,7 @@ import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.geo.Geodesy;
 import org.collisionsim.mavlink.CopterMode;
 import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mavlink.MavCodec;
 import org.collisionsim.mission.MissionItem;
 
 /**
@@ -81,8 +82,6 @@ public final class EmulatedCopter {
     private static final int[] STREAMS = {STREAM_EXTENDED_STATUS, STREAM_POSITION, STREAM_EXTRA1, STREAM_EXTRA2,
             STREAM_EXTRA3};
     private static final int MAX_STREAM_HZ = 50;
-    private static final int GCS_SYSTEM_ID = 255;
-    private static final int GCS_COMPONENT_ID = 190;
     private static final int FRAME_GLOBAL_INT = 5;
     private static final int CMD_NAV_LOITER_UNLIM = 17;
     private static final int CMD_NAV_SPLINE_WAYPOINT = 82;
@@ -146,8 +145,8 @@ public final class EmulatedCopter {
     private int currentSeq;
     private int lastReachedSeq = -1;
 
-    private int peerSystemId = GCS_SYSTEM_ID;
-    private int peerComponentId = GCS_COMPONENT_ID;
+    private int peerSystemId = MavCodec.GCS_SYSTEM_ID;
+    private int peerComponentId = MavCodec.GCS_COMPONENT_ID;
     private int uploadCount = -1;
     private final List<MissionItem> uploadBuffer = new ArrayList<>();
     private long uploadRequestNanos;
@@ -202,7 +201,7 @@ public final class EmulatedCopter {
 
     /** {@link #handle(int, int, Object, long)} from a ground station with MAVProxy's ids (255, 190). */
     public void handle(Object payload, long simNanos) {
-        handle(GCS_SYSTEM_ID, GCS_COMPONENT_ID, payload, simNanos);
+        handle(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID, payload, simNanos);
     }
 
     /**

@@ -26,6 +26,7 @@ import java.util.concurrent.atomic.AtomicLong;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mavlink.MavCodec;
 
 /**
  * Runs many {@link EmulatedCopter}s, each behind its own real socket, on ONE thread: it waits on a NIO selector
@@ -122,7 +123,7 @@ public final class EmulatorHost implements AutoCloseable {
     /** Bad frames received by all copters, closed ones included. */
     public long badFrames() {
         try {
-            return badFramesOfClosed.get() + onLoop(() -> copters.stream().mapToLong(c -> c.codec.badFrames()).sum());
+            return badFramesOfClosed.get() + onLoop(() -> copters.stream().mapToLong(c -> c.codec.dropped()).sum());
         } catch (IOException e) {
             return badFramesOfClosed.get();
         }
@@ -234,13 +235,15 @@ public final class EmulatorHost implements AutoCloseable {
     /** One copter, its codec and socket(s); every method except the HostedCopter ones runs on the loop thread. */
     private abstract class Entry implements HostedCopter {
         final EmulatedCopter copter;
-        final MavlinkFrameCodec codec = new MavlinkFrameCodec();
+        final MavCodec codec;
         final CompletableFuture<String> died = new CompletableFuture<>();
         volatile DroneState state;
         private boolean shut;
 
         Entry(GeoPoint home, double headingDeg) {
             copter = new EmulatedCopter(home, headingDeg, options, clock.nanos());
+            // ArduPilot speaks MAVLink 2 until it hears a MAVLink 1 ground station
+            codec = new MavCodec(copter.systemId(), copter.componentId(), MavCodec.Version.V2);
             state = copter.snapshot();
         }
 
@@ -261,7 +264,7 @@ public final class EmulatorHost implements AutoCloseable {
         void flush() {
             for (Object payload : copter.drainOutgoing()) {
                 try {
-                    send(codec.encode(copter.systemId(), copter.componentId(), payload));
+                    send(codec.encode(payload));
                 } catch (PortUnreachableException e) {
                     // nobody listens at the controller's address yet: datagrams are lost, as with SITL
                 } catch (IOException e) {
@@ -278,7 +281,7 @@ public final class EmulatorHost implements AutoCloseable {
             }
             shut = true;
             copters.remove(this);
-            badFramesOfClosed.addAndGet(codec.badFrames());
+            badFramesOfClosed.addAndGet(codec.dropped());
             closeSockets();
             if (reason != null) {
                 died.complete(reason);
@@ -297,11 +300,7 @@ public final class EmulatorHost implements AutoCloseable {
 
         @Override
         public long badFrames() {
-            try {
-                return onLoop(codec::badFrames);
-            } catch (IOException e) {
-                return codec.badFrames();
-            }
+            return codec.dropped(); // a volatile counter: no need to ask the loop thread
         }
 
         @Override

@@ -16,7 +16,7 @@ public interface HostedCopter extends AutoCloseable {
     /** The copter's state as of the last physics tick. */
     DroneState state();
 
-    /** Frames received from the controller that were dropped (bad checksum, unknown message). */
+    /** Frames received from the controller that were dropped (bad checksum, unknown message, garbage). */
     long badFrames();
 
     /** Stops the copter and closes its socket; idempotent. */
