@@ -9,9 +9,7 @@ import java.nio.channels.DatagramChannel;
 import java.nio.channels.SelectionKey;
 import java.nio.channels.Selector;
 import java.nio.channels.SocketChannel;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -270,8 +268,7 @@ public final class MavController implements AutoCloseable {
     private final class TcpPeer {
         private final InetSocketAddress address;
         private final long connectDeadlineWallNanos;
-        private final Deque<ByteBuffer> pending = new ArrayDeque<>();
-        private int pendingBytes;
+        private final TcpSendQueue pending = new TcpSendQueue(MAX_PENDING_TCP_BYTES);
         private Drone drone;
         private SocketChannel channel;
         private SelectionKey key;
@@ -350,12 +347,10 @@ public final class MavController implements AutoCloseable {
         }
 
         void send(byte[] frame) {
-            if (pendingBytes + frame.length > MAX_PENDING_TCP_BYTES) {
+            if (!pending.offer(frame)) {
                 controllerDropped.incrementAndGet();
                 return;
             }
-            pending.add(ByteBuffer.wrap(frame));
-            pendingBytes += frame.length;
             if (channel != null && channel.isConnected()) {
                 try {
                     flush();
@@ -366,17 +361,7 @@ public final class MavController implements AutoCloseable {
         }
 
         private void flush() throws IOException {
-            while (!pending.isEmpty()) {
-                ByteBuffer b = pending.peekFirst();
-                int n = channel.write(b);
-                pendingBytes -= n;
-                if (b.hasRemaining()) {
-                    key.interestOps(SelectionKey.OP_READ | SelectionKey.OP_WRITE);
-                    return;
-                }
-                pending.pollFirst();
-            }
-            key.interestOps(SelectionKey.OP_READ);
+            pending.flush(channel, key);
         }
 
         void closeChannel() {

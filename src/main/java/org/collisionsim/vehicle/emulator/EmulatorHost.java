@@ -13,7 +13,6 @@ import java.nio.channels.SelectionKey;
 import java.nio.channels.Selector;
 import java.nio.channels.ServerSocketChannel;
 import java.nio.channels.SocketChannel;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Queue;
@@ -27,6 +26,7 @@ import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mavlink.DroneState;
 import org.collisionsim.mavlink.MavCodec;
+import org.collisionsim.mavlink.TcpSendQueue;
 
 /**
  * Runs many {@link EmulatedCopter}s, each behind its own real socket, on ONE thread: it waits on a NIO selector
@@ -381,8 +381,7 @@ public final class EmulatorHost implements AutoCloseable {
         private final int droneId;
         private final ServerSocketChannel server;
         private final InetSocketAddress local;
-        private final ArrayDeque<ByteBuffer> pendingOut = new ArrayDeque<>();
-        private int pendingBytes;
+        private final TcpSendQueue pendingOut = new TcpSendQueue(MAX_PENDING_TCP_BYTES);
         SelectionKey serverKey;
         private SocketChannel client;
         private SelectionKey clientKey;
@@ -452,32 +451,14 @@ public final class EmulatorHost implements AutoCloseable {
 
         @Override
         void send(byte[] frame) {
-            if (client == null) {
-                return;
+            if (client != null && pendingOut.offer(frame)) {
+                writePending();
             }
-            if (pendingBytes + frame.length > MAX_PENDING_TCP_BYTES) {
-                return;
-            }
-            pendingOut.add(ByteBuffer.wrap(frame));
-            pendingBytes += frame.length;
-            writePending();
         }
 
         private void writePending() {
             try {
-                while (client != null && !pendingOut.isEmpty()) {
-                    ByteBuffer b = pendingOut.peek();
-                    int n = client.write(b);
-                    pendingBytes -= n;
-                    if (b.hasRemaining()) {
-                        clientKey.interestOps(SelectionKey.OP_READ | SelectionKey.OP_WRITE);
-                        return;
-                    }
-                    pendingOut.poll();
-                }
-                if (clientKey != null && clientKey.isValid()) {
-                    clientKey.interestOps(SelectionKey.OP_READ);
-                }
+                pendingOut.flush(client, clientKey);
             } catch (IOException e) {
                 dropClient();
             }
@@ -497,7 +478,6 @@ public final class EmulatorHost implements AutoCloseable {
             client = null;
             clientKey = null;
             pendingOut.clear();
-            pendingBytes = 0;
             if (serverKey.isValid()) {
                 serverKey.interestOps(SelectionKey.OP_ACCEPT);
             }
