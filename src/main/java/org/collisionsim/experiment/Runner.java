@@ -26,12 +26,26 @@ public final class Runner {
     /** The SITL defaults file, in config/. */
     public static final String SITL_DEFAULTS = "sitl-defaults.parm";
 
+    /** Makes a run's vehicle backend (tests wrap the real one to reach its vehicles). */
+    interface Backends {
+        VehicleBackend create(RunSpec spec, SimClock clock) throws InputException;
+    }
+
     private final ReportWriter writer = new ReportWriter();
+    private final Backends backends;
+
+    public Runner() {
+        this(Runner::backend);
+    }
+
+    Runner(Backends backends) {
+        this.backends = backends;
+    }
 
     public RunResult run(RunSpec spec, ExperimentListener listener) throws InputException, IOException {
         SimClock clock = new ScaledClock(spec.experiment().speedup());
         try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
-             VehicleBackend backend = backend(spec, clock);
+             VehicleBackend backend = backends.create(spec, clock);
              MavController controller = new MavController(clock, MavControllerConfig.defaults())) {
             controller.start();
             Utm utm = Utm.containing(spec.scenario().mission(1).start());
@@ -56,7 +70,7 @@ public final class Runner {
         return m;
     }
 
-    private static VehicleBackend backend(RunSpec spec, SimClock clock) throws InputException {
+    static VehicleBackend backend(RunSpec spec, SimClock clock) throws InputException {
         return switch (spec.backend()) {
             case EmulatedBackend.NAME -> new EmulatedBackend(clock, EmulatorOptions.arduCopter357());
             case "sitl" -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS), spec.outDir(),
