@@ -32,7 +32,18 @@ public final class Main implements Runnable {
 
     /** Runs a command line and returns its exit code; bad input never shows a stack trace. */
     public static int execute(String... args) {
+        return execute(new CommandLine(new Main()), args);
+    }
+
+    /** As {@link #execute(String...)}, with picocli's messages and errors going to these writers (tests). */
+    public static int execute(PrintWriter out, PrintWriter err, String... args) {
         CommandLine cli = new CommandLine(new Main());
+        cli.setOut(out);
+        cli.setErr(err);
+        return execute(cli, args);
+    }
+
+    private static int execute(CommandLine cli, String... args) {
         cli.setParameterExceptionHandler((ex, a) -> {
             PrintWriter err = ex.getCommandLine().getErr();
             err.println("collisionsim: " + ex.getMessage());
