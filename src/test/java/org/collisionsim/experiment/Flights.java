@@ -1,0 +1,72 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.avoidance.ProtocolConfigLoader;
+import org.collisionsim.link.Unrestricted;
+import org.collisionsim.mission.InputException;
+import org.collisionsim.mission.Scenario;
+import org.collisionsim.mission.ScenarioLoader;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+
+/** Whole runs of the thesis scenarios on the built-in emulator, fast and on ephemeral ports. */
+final class Flights {
+
+    static final Path THESIS = Path.of("missions", "thesis");
+    /** Fast enough for the suite, slow enough that the protocol's 1 s checks still see every change. */
+    static final double SPEEDUP = 30;
+    static final long SEED = 7;
+
+    private Flights() {
+    }
+
+    static Scenario scenario(String name) throws InputException {
+        return new ScenarioLoader().load(THESIS.resolve(name), 5, null);
+    }
+
+    /** The SPEC §8 defaults, but the Broker on any free port, so runs can share the machine. */
+    static ProtocolConfig protocol(Path tempDir) throws IOException, InputException {
+        Path file = tempDir.resolve("protocol.properties");
+        Files.writeString(file, "broker.address = 127.0.0.1\nbroker.port = 0\n");
+        return ProtocolConfigLoader.load(file);
+    }
+
+    static RunSpec spec(Scenario scenario, Path tempDir, Path outDir, boolean protocolOn,
+                        Experiment.CollisionPolicy policy) throws IOException, InputException {
+        return new RunSpec(scenario, EmulatedBackend.NAME,
+                ExperimentConfig.defaults(scenario.droneCount(), SPEEDUP, 5, SEED), null, Path.of("config"), outDir,
+                protocolOn, protocol(tempDir), new Unrestricted(), policy);
+    }
+
+    /** Keeps every line a run reports, to explain a failed assertion. */
+    static final class Log implements ExperimentListener {
+        private final List<String> lines = Collections.synchronizedList(new ArrayList<>());
+
+        @Override
+        public void phase(Phase phase, double simS) {
+            lines.add(String.format("[%.1f] phase %s", simS, phase));
+        }
+
+        @Override
+        public void waypointReached(int droneId, int seq, double simS) {
+            lines.add(String.format("[%.1f] drone %d waypoint %d", simS, droneId, seq));
+        }
+
+        @Override
+        public void event(String text, double simS) {
+            lines.add(String.format("[%.1f] %s", simS, text));
+        }
+
+        @Override
+        public String toString() {
+            synchronized (lines) {
+                return String.join("\n", lines);
+            }
+        }
+    }
+}
