@@ -264,19 +264,25 @@ public final class Experiment {
         }
     }
 
-    /** Lands every drone still flying and waits (bounded) for them to disarm. */
+    /**
+     * Lands every drone and waits (bounded) for them to disarm. Every live drone is told, whatever its last report
+     * says: a take-off still under way arms a drone only after the abort, and "armed" comes with the next
+     * HEARTBEAT. Once LAND is confirmed (from a HEARTBEAT) the reported armed state is current.
+     */
     private void landEveryone() {
-        List<CompletableFuture<CommandResult>> orders = new ArrayList<>();
+        Map<DroneRun, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
         for (DroneRun r : runs) {
-            if (r.drone.state().armed()) {
-                orders.add(r.drone.land());
+            if (!r.vehicle.died().isDone()) {
+                orders.put(r, r.drone.land().exceptionally(t -> CommandResult.FAILED));
             }
         }
-        orders.forEach(f -> f.exceptionally(t -> CommandResult.FAILED));
+        // a drone that did not confirm LAND (silent, refusing) is not waited for: its armed flag is stale
+        Predicate<DroneRun> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
+                && orders.get(r).getNow(CommandResult.FAILED).ok();
         long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
         try {
-            while (clock.nanos() < deadline
-                    && runs.stream().anyMatch(r -> r.drone.state().armed() && !r.vehicle.died().isDone())) {
+            while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
+                    || orders.keySet().stream().anyMatch(landing))) {
                 pause();
             }
         } catch (RunAbort interrupted) {
