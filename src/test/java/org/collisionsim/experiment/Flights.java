@@ -29,10 +29,14 @@ final class Flights {
         return new ScenarioLoader().load(THESIS.resolve(name), 5, null);
     }
 
-    /** The SPEC §8 defaults, but the Broker on any free port, so runs can share the machine. */
+    /**
+     * The SPEC §8 defaults but for two: the Broker on any free port, so runs can share the machine; and the
+     * collision check every 0.1 s, because at the default 0.5 s two head-on drones (closing at 20 m/s) are within
+     * 5 m for about one period only, and a sampled check can miss their collision.
+     */
     static ProtocolConfig protocol(Path tempDir) throws IOException, InputException {
         Path file = tempDir.resolve("protocol.properties");
-        Files.writeString(file, "broker.address = 127.0.0.1\nbroker.port = 0\n");
+        Files.writeString(file, "broker.address = 127.0.0.1\nbroker.port = 0\ncollision.checkPeriodMs = 100\n");
         return ProtocolConfigLoader.load(file);
     }
 

@@ -1,0 +1,78 @@
+package org.collisionsim.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code battery DIR}: each scenario flown with and without avoidance, and the comparison written. */
+class BatteryCommandTest {
+
+    @TempDir
+    Path temp;
+
+    @Test
+    void aBatteryOfOneScenarioWritesTheTableAndTheJson() throws Exception {
+        Path dir = temp.resolve("battery");
+        Cli.copyScenario("1-perpendicular", dir);
+        Path out = temp.resolve("out");
+
+        Cli.Result r = Cli.execute("battery", dir.toString(), "--speedup", "30", "--protocol-config",
+                Cli.protocolConfig(temp).toString(), "--out", out.toString());
+
+        assertThat(r.exit()).as(r.err()).isZero();
+        List<String> table = Files.readAllLines(out.resolve("battery.txt"));
+        assertThat(table).hasSize(3);
+        assertThat(table.get(0)).startsWith("scenario").contains("normal", "avoiding", "total w/", "total w/o",
+                "delta");
+        assertThat(table.get(1)).startsWith("1-perpendicular").contains("completed");
+        assertThat(table.get(2)).startsWith("1-perpendicular");
+
+        JsonNode root = new ObjectMapper().readTree(out.resolve("battery.json").toFile());
+        List<String> keys = new ArrayList<>();
+        root.fieldNames().forEachRemaining(keys::add);
+        assertThat(keys).containsExactly("scenarios");
+        assertThat(root.get("scenarios")).hasSize(1);
+        JsonNode s = root.get("scenarios").get(0);
+        List<String> fields = new ArrayList<>();
+        s.fieldNames().forEachRemaining(fields::add);
+        assertThat(fields).containsExactly("name", "withAvoidance", "withoutAvoidance", "deltaS");
+        assertThat(s.get("name").asText()).isEqualTo("1-perpendicular");
+        JsonNode with = s.get("withAvoidance");
+        JsonNode without = s.get("withoutAvoidance");
+        assertThat(with.get("protocol").asText()).isEqualTo("on");
+        assertThat(without.get("protocol").asText()).isEqualTo("off");
+        assertThat(with.get("outcome").asText()).isEqualTo("completed");
+        assertThat(without.get("outcome").asText()).isEqualTo("completed");
+        // without avoidance collisions are only recorded; 1-perpendicular passes at some 27 m
+        assertThat(without.get("configuration").get("collisions").asText()).isEqualTo("record");
+        assertThat(without.get("collisions")).isEmpty();
+        for (int i = 0; i < 2; i++) {
+            String id = Integer.toString(i + 1);
+            double expected = with.get("drones").get(i).get("flightTimeS").asDouble()
+                    - without.get("drones").get(i).get("flightTimeS").asDouble();
+            assertThat(s.get("deltaS").get(id).asDouble()).isCloseTo(expected, within(0.002));
+            assertThat(without.get("drones").get(i).get("flightTimeS").asDouble()).isBetween(170.0, 190.0);
+        }
+        assertThat(out.resolve("1-perpendicular").resolve("with-avoidance").resolve("summary.json")).exists();
+        assertThat(out.resolve("1-perpendicular").resolve("without-avoidance").resolve("summary.json")).exists();
+    }
+
+    @Test
+    void aFolderWithoutScenariosIsBadInput() throws Exception {
+        Path empty = Files.createDirectories(temp.resolve("empty"));
+        Cli.Result r = Cli.execute("battery", empty.toString(), "--out", temp.resolve("out").toString());
+
+        assertThat(r.exit()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.errLines()).hasSize(1);
+        assertThat(r.errLines().get(0)).contains(empty.toString(), "no scenario");
+        assertThat(temp.resolve("out")).doesNotExist();
+    }
+}
