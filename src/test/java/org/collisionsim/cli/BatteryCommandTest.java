@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
 /** {@code battery DIR}: each scenario flown with and without avoidance, and the comparison written. */
@@ -19,12 +20,13 @@ class BatteryCommandTest {
     Path temp;
 
     @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
     void aBatteryOfOneScenarioWritesTheTableAndTheJson() throws Exception {
         Path dir = temp.resolve("battery");
         Cli.copyScenario("1-perpendicular", dir);
         Path out = temp.resolve("out");
 
-        Cli.Result r = Cli.execute("battery", dir.toString(), "--speedup", "30", "--protocol-config",
+        Cli.Result r = Cli.execute("battery", dir.toString(), "--speedup", Cli.SPEEDUP, "--protocol-config",
                 Cli.protocolConfig(temp).toString(), "--out", out.toString());
 
         assertThat(r.exit()).as(r.err()).isZero();

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
 /** The command line: bad input is one line and exit 2 with nothing flown; good input flies and sets the exit code. */
@@ -123,8 +124,9 @@ class CliTest {
     }
 
     @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
     void runFliesPerpendicularWithTheProtocolAndExitsZero() throws Exception {
-        Cli.Result r = Cli.execute("run", Cli.THESIS.resolve("1-perpendicular").toString(), "--speedup", "30",
+        Cli.Result r = Cli.execute("run", Cli.THESIS.resolve("1-perpendicular").toString(), "--speedup", Cli.SPEEDUP,
                 "--protocol-config", Cli.protocolConfig(temp).toString(), "--out", out().toString());
 
         assertThat(r.exit()).as(r.err()).isZero();
@@ -137,9 +139,10 @@ class CliTest {
     }
 
     @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
     void runOfHeadOnWithoutTheProtocolStopsAtTheCollisionWithExitThree() throws Exception {
         Cli.Result r = Cli.execute("run", Cli.THESIS.resolve("2-head-on").toString(), "--protocol", "off",
-                "--speedup", "30", "--protocol-config", Cli.protocolConfig(temp).toString(), "--out",
+                "--speedup", Cli.SPEEDUP, "--protocol-config", Cli.protocolConfig(temp).toString(), "--out",
                 out().toString());
 
         assertThat(r.exit()).as(r.err()).isEqualTo(3);

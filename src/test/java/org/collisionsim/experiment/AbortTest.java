@@ -21,9 +21,11 @@ import org.collisionsim.vehicle.Vehicle;
 import org.collisionsim.vehicle.VehicleBackend;
 import org.collisionsim.vehicle.emulator.EmulatedVehicle;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
 /** A drone lost mid-run, or one that refuses an order, aborts the run: the others land, the results are written. */
+@ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class AbortTest {
 
     @TempDir

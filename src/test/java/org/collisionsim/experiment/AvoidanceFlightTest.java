@@ -9,9 +9,11 @@ import org.collisionsim.report.CollisionRecord;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
 /** 2-head-on: the drones collide without the protocol and do not with it (SPEC §9). */
+@ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class AvoidanceFlightTest {
 
     @TempDir

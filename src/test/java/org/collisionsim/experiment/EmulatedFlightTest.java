@@ -15,9 +15,11 @@ import org.collisionsim.avoidance.ProtocolState;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
 /** MAVController and two emulated drones fly 1-perpendicular from boot to landing through the Runner. */
+@ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class EmulatedFlightTest {
 
     /** The emulator flies each 1-perpendicular mission (take-off 5 m, AUTO to disarmed) in about 177 s. */

@@ -18,8 +18,14 @@ import org.collisionsim.vehicle.emulator.EmulatedBackend;
 final class Flights {
 
     static final Path THESIS = Path.of("missions", "thesis");
-    /** Fast enough for the suite, slow enough that the protocol's 1 s checks still see every change. */
-    static final double SPEEDUP = 30;
+    /**
+     * Fast enough for the suite. The controller's and the emulator's timeouts are simulated time, so a thread
+     * starved for T of wall time loses speedup·T: at 30 on a loaded 2-core machine (load 8) setups and take-offs
+     * timed out; at 20, one flight at a time, they do not.
+     */
+    static final double SPEEDUP = 20;
+    /** Whole flights run one at a time (with the CLI's): each keeps a core busy at this speed-up. */
+    static final String ONE_FLIGHT_AT_A_TIME = "collisionsim-emulated-flights";
     static final long SEED = 7;
 
     private Flights() {
