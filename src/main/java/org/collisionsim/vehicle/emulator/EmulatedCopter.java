@@ -63,8 +63,30 @@ public final class EmulatedCopter {
     /** Position controller gain near a target (1/s): the linear part of ArduPilot's square-root controller. */
     private static final double POS_KP = 1.0;
     private static final double LATERAL_ACCEL_MPS2 = 3.0;
-    /** BRAKE mode stops much harder than waypoint navigation. */
-    private static final double BRAKE_DECEL_MPS2 = 7.5;
+    /**
+     * Navigation speed-up, fitted to SITL 3.5.7 (docs/emulator-fidelity.md, "Avoidance manoeuvres"): the
+     * acceleration ramps up at this jerk to WPNAV_ACCEL, and falls off as (target − speed)·ACCEL_FALLOFF / WPNAV_SPEED,
+     * so 10 m/s is neared exponentially (9.5 m/s about 21 s after starting from a hover).
+     */
+    private static final double NAV_JERK_MPS3 = 0.36;
+    private static final double NAV_ACCEL_FALLOFF_MPS2 = 1.6;
+    /**
+     * LOITER/POSHOLD/BRAKE stop: a target point starts where the copter is, moving at min(speed, LOIT_SPEED) and
+     * slowing by drag (rate LOIT_DRAG, at least LOIT_MIN_DECEL); the copter follows it with a position gain and a
+     * velocity gain, its acceleration limited in size and in jerk, after the time SITL takes to switch.
+     */
+    private static final long STOP_LATENCY_NANOS = 200_000_000L;
+    private static final double LOIT_SPEED_MPS = 5.0;
+    private static final double LOIT_DRAG_PER_S = 0.5;
+    private static final double LOIT_MIN_DECEL_MPS2 = 0.25;
+    private static final double LOIT_POS_GAIN = 0.3;
+    private static final double LOIT_VEL_GAIN = 1.2;
+    private static final double LOIT_MAX_ACCEL_MPS2 = 5.0;
+    private static final double LOIT_JERK_MPS3 = 20.0;
+    /** BRAKE stops with a velocity controller alone, harder than LOITER. */
+    private static final double BRAKE_VEL_GAIN = 2.0;
+    private static final double BRAKE_MAX_ACCEL_MPS2 = 9.0;
+    private static final double BRAKE_JERK_MPS3 = 10.0;
     private static final int RC_MIN_PWM = 1000;
     private static final int RC_MAX_PWM = 2000;
     private static final int THROTTLE_ZERO_PWM = 1100;
@@ -98,6 +120,8 @@ public final class EmulatedCopter {
     private static final int MODE_FLAG_SAFETY_ARMED = 128;
 
     private enum Vertical { PILOT, ALTITUDE, DESCEND }
+
+    private enum Stop { NONE, LOITER, BRAKE }
 
     /** What the copter is working on: it decides when a goal is reached and what comes next. */
     private enum Task {
@@ -141,6 +165,16 @@ public final class EmulatedCopter {
     private double targetNorth;
     private double targetUp;
     private double passSpeedMps;
+    private double navAccelMps2;
+    /** LOITER/POSHOLD/BRAKE: the point held (and how it still moves), the controller and its start time. */
+    private Stop stop = Stop.NONE;
+    private long stopStartNanos;
+    private double holdEast;
+    private double holdNorth;
+    private double holdVelEast;
+    private double holdVelNorth;
+    private double accelEast;
+    private double accelNorth;
     private double holdDecelMps2;
     private long holdUntilNanos;
     private int currentSeq;
@@ -331,6 +365,10 @@ public final class EmulatedCopter {
     }
 
     private void steerHorizontally(double dt) {
+        if (stop != Stop.NONE) {
+            steerStop(dt);
+            return;
+        }
         double accel = param(CopterParam.WPNAV_ACCEL) / 100.0;
         double decel = holdDecelMps2;
         if (!steerToPoint) {
@@ -352,12 +390,62 @@ public final class EmulatedCopter {
         applyHorizontal(speed, de / d, dn / d, accel, decel, dt);
     }
 
+    /** Follows the LOITER/BRAKE hold point (see {@link #LOIT_POS_GAIN}); until the switch the copter flies on. */
+    private void steerStop(double dt) {
+        if (now < stopStartNanos) {
+            return;
+        }
+        boolean loiter = stop == Stop.LOITER;
+        if (loiter) {
+            double speed = Math.hypot(holdVelEast, holdVelNorth);
+            if (speed > 0) {
+                double slowed = Math.max(0, speed - Math.max(LOIT_DRAG_PER_S * speed, LOIT_MIN_DECEL_MPS2) * dt);
+                holdVelEast *= slowed / speed;
+                holdVelNorth *= slowed / speed;
+            }
+            holdEast += holdVelEast * dt;
+            holdNorth += holdVelNorth * dt;
+        }
+        double posGain = loiter ? LOIT_POS_GAIN : 0;
+        double velGain = loiter ? LOIT_VEL_GAIN : BRAKE_VEL_GAIN;
+        double maxAccel = loiter ? LOIT_MAX_ACCEL_MPS2 : BRAKE_MAX_ACCEL_MPS2;
+        double jerk = loiter ? LOIT_JERK_MPS3 : BRAKE_JERK_MPS3;
+        double[] wanted = limit(velGain * (holdVelEast + posGain * (holdEast - east) - velEast),
+                velGain * (holdVelNorth + posGain * (holdNorth - north) - velNorth), maxAccel);
+        double[] change = limit(wanted[0] - accelEast, wanted[1] - accelNorth, jerk * dt);
+        accelEast += change[0];
+        accelNorth += change[1];
+        velEast += accelEast * dt;
+        velNorth += accelNorth * dt;
+    }
+
+    /** The vector (x, y) shortened to at most the given length. */
+    private static double[] limit(double x, double y, double max) {
+        double len = Math.hypot(x, y);
+        double k = len > max ? max / len : 1;
+        return new double[] {x * k, y * k};
+    }
+
+    /** Starts a LOITER/POSHOLD or BRAKE stop from the current position and velocity. */
+    private void startStop(Stop kind) {
+        stop = kind;
+        stopStartNanos = now + STOP_LATENCY_NANOS;
+        double speed = Math.hypot(velEast, velNorth);
+        double k = kind == Stop.LOITER && speed > LOIT_SPEED_MPS ? LOIT_SPEED_MPS / speed : 1;
+        holdEast = east + velEast * STOP_LATENCY_NANOS / 1e9;
+        holdNorth = north + velNorth * STOP_LATENCY_NANOS / 1e9;
+        holdVelEast = kind == Stop.LOITER ? velEast * k : 0;
+        holdVelNorth = kind == Stop.LOITER ? velNorth * k : 0;
+        accelEast = 0;
+        accelNorth = 0;
+    }
+
     /** Moves the velocity toward a speed along a direction: speed changes and turns are each rate-limited. */
     private void applyHorizontal(double targetSpeed, double dirEast, double dirNorth, double accel, double decel,
                                  double dt) {
         double speed = Math.hypot(velEast, velNorth);
         if (speed < 0.05) {
-            double s = Math.min(targetSpeed, speed + accel * dt);
+            double s = speed + Math.max(0, speedUp(targetSpeed, speed, accel, dt));
             velEast = s * dirEast;
             velNorth = s * dirNorth;
             return;
@@ -373,9 +461,23 @@ public final class EmulatedCopter {
         double ne = ue * cos - un * sin;
         double nn = ue * sin + un * cos;
         double wanted = Math.abs(angle) > Math.PI / 2 ? 0 : targetSpeed;
-        double s = speed + Math.max(-decel * dt, Math.min(accel * dt, wanted - speed));
+        double s = wanted > speed ? speed + speedUp(wanted, speed, accel, dt)
+                : speed + Math.max(-decel * dt, wanted - speed);
+        if (wanted <= speed) {
+            navAccelMps2 = 0;
+        }
         velEast = s * ne;
         velNorth = s * nn;
+    }
+
+    /** Speed gained in one step toward a higher wanted speed (see {@link #NAV_JERK_MPS3}). */
+    private double speedUp(double wanted, double speed, double accel, double dt) {
+        if (wanted <= speed) {
+            return 0;
+        }
+        navAccelMps2 = Math.min(accel, navAccelMps2 + NAV_JERK_MPS3 * dt);
+        double falloff = NAV_ACCEL_FALLOFF_MPS2 * (wanted - speed) / Math.max(wpSpeedMps(), wanted);
+        return Math.min(wanted - speed, Math.min(navAccelMps2, falloff) * dt);
     }
 
     private void steerVertically(double dt) {
@@ -429,6 +531,9 @@ public final class EmulatedCopter {
     }
 
     private void stopMoving() {
+        accelEast = 0;
+        accelNorth = 0;
+        navAccelMps2 = 0;
         velEast = 0;
         velNorth = 0;
         velUp = 0;
@@ -536,6 +641,7 @@ public final class EmulatedCopter {
             return false;
         }
         double decel = 2 * param(CopterParam.WPNAV_ACCEL) / 100.0;
+        stop = Stop.NONE;
         switch (m) {
             case STABILIZE, ALT_HOLD -> {
                 task = Task.NONE;
@@ -545,12 +651,18 @@ public final class EmulatedCopter {
             }
             case LOITER, POSHOLD -> {
                 task = Task.NONE;
-                holdStoppingPoint(decel);
+                startStop(Stop.LOITER);
                 vertical = Vertical.PILOT;
             }
-            case BRAKE, GUIDED -> {
+            case BRAKE -> {
                 task = Task.NONE;
-                holdStoppingPoint(m == CopterMode.BRAKE ? BRAKE_DECEL_MPS2 : decel);
+                startStop(Stop.BRAKE);
+                vertical = Vertical.ALTITUDE;
+                targetUp = up;
+            }
+            case GUIDED -> {
+                task = Task.NONE;
+                holdStoppingPoint(decel);
                 vertical = Vertical.ALTITUDE;
                 targetUp = up;
             }

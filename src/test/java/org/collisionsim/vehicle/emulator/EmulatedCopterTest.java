@@ -296,7 +296,7 @@ class EmulatedCopterTest {
         h.upload(mission());
         h.setCurrent(1);
         h.setMode(CopterMode.AUTO);
-        h.advanceSeconds(12);
+        h.advanceSeconds(20);
         assertThat(h.state().groundSpeedMps()).isGreaterThan(8);
         h.setMode(CopterMode.BRAKE);
         h.advanceSeconds(4);
