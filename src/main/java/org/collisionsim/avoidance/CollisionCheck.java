@@ -28,6 +28,8 @@ public final class CollisionCheck {
     private final double distanceM;
     private final double altitudeM;
     private final Map<Long, Separation> closest = new HashMap<>();
+    /** Each drone's position at the previous check. */
+    private final Map<Integer, UtmPoint> previous = new HashMap<>();
 
     public CollisionCheck(double collisionDistanceM, double collisionAltitudeM) {
         this.distanceM = collisionDistanceM;
@@ -38,23 +40,31 @@ public final class CollisionCheck {
         return new CollisionCheck(config.collisionDistanceM(), config.collisionAltitudeM());
     }
 
-    /** The pairs in collision now, ordered by drone ids; updates the minimum separations. */
+    /**
+     * The pairs in collision since the previous check, ordered by drone ids; updates the minimum separations.
+     * Between two checks each drone is taken to move in a straight line, and each pair is judged at its closest
+     * approach: two drones closing at 20 m/s are within 5 m of each other for only half a second, less than a
+     * check period.
+     */
     public synchronized List<Collision> check(Map<Integer, UtmPoint> positions, long nowNanos) {
         List<Map.Entry<Integer, UtmPoint>> drones = new ArrayList<>(positions.entrySet());
         drones.sort(Map.Entry.comparingByKey());
         List<Collision> out = new ArrayList<>();
         for (int i = 0; i < drones.size(); i++) {
-            UtmPoint p = drones.get(i).getValue();
             int a = drones.get(i).getKey();
+            UtmPoint a1 = drones.get(i).getValue();
+            UtmPoint a0 = previous.getOrDefault(a, a1);
             for (int j = i + 1; j < drones.size(); j++) {
-                UtmPoint q = drones.get(j).getValue();
                 int b = drones.get(j).getKey();
-                double h = p.horizontalDistanceM(q);
-                double dz = Math.abs(p.altM() - q.altM());
-                if (h < distanceM && dz < altitudeM) {
-                    out.add(new Collision(a, b, h, dz, nowNanos));
+                UtmPoint b1 = drones.get(j).getValue();
+                UtmPoint b0 = previous.getOrDefault(b, b1);
+                Approach closestHorizontal = closest(a0, a1, b0, b1, false);
+                if (closestHorizontal.horizontalM() < distanceM && Math.abs(closestHorizontal.dzM()) < altitudeM) {
+                    out.add(new Collision(a, b, closestHorizontal.horizontalM(), Math.abs(closestHorizontal.dzM()),
+                            nowNanos));
                 }
-                double d3 = Math.sqrt(h * h + dz * dz);
+                Approach closest3d = closest(a0, a1, b0, b1, true);
+                double d3 = Math.hypot(closest3d.horizontalM(), closest3d.dzM());
                 long key = ((long) a << 32) | (b & 0xffffffffL);
                 Separation before = closest.get(key);
                 if (before == null || d3 < before.distance3dM()) {
@@ -62,7 +72,25 @@ public final class CollisionCheck {
                 }
             }
         }
+        previous.clear();
+        previous.putAll(positions);
         return out;
+    }
+
+    /** Where two drones moving straight from (a0, b0) to (a1, b1) come closest: horizontally, or in 3D. */
+    private record Approach(double horizontalM, double dzM) {
+    }
+
+    private static Approach closest(UtmPoint a0, UtmPoint a1, UtmPoint b0, UtmPoint b1, boolean withAltitude) {
+        double rx = a0.eastingM() - b0.eastingM();
+        double ry = a0.northingM() - b0.northingM();
+        double rz = a0.altM() - b0.altM();
+        double dx = (a1.eastingM() - b1.eastingM()) - rx;
+        double dy = (a1.northingM() - b1.northingM()) - ry;
+        double dz = (a1.altM() - b1.altM()) - rz;
+        double dd = dx * dx + dy * dy + (withAltitude ? dz * dz : 0);
+        double t = dd == 0 ? 1 : Math.max(0, Math.min(1, -(rx * dx + ry * dy + (withAltitude ? rz * dz : 0)) / dd));
+        return new Approach(Math.hypot(rx + t * dx, ry + t * dy), rz + t * dz);
     }
 
     /** The minimum separation of every pair seen together, ordered by drone ids. */

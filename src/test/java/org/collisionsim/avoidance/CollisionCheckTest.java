@@ -55,4 +55,23 @@ class CollisionCheckTest {
     void noSeparationBeforeTwoDronesWereSeen() {
         assertThat(check.minimumSeparation()).isEmpty();
     }
+
+    @Test
+    void dronesThatPassThroughEachOtherBetweenTwoChecksCollide() {
+        // Head-on at 12 m/s each, checked once a second: 12 m apart at both checks, 0 m half way.
+        assertThat(check.check(Map.of(1, at(0, 0, 10), 2, at(12, 0, 10)), 0)).isEmpty();
+        var found = check.check(Map.of(1, at(12, 0, 10), 2, at(0, 0, 10)), 1);
+        assertThat(found).singleElement().satisfies(c -> assertThat(c.horizontalM()).isCloseTo(0, within(1e-9)));
+        assertThat(check.minimumSeparation()).hasValueSatisfying(s ->
+                assertThat(s.distance3dM()).isCloseTo(0, within(1e-9)));
+    }
+
+    @Test
+    void closestApproachBetweenChecksSetsTheMinimumSeparation() {
+        // Drone 2 flies past drone 1 at 8 m abeam: 20 m away at both checks, 8 m at its closest.
+        check.check(Map.of(1, at(0, 0, 10), 2, at(-18.33, 8, 10)), 0);
+        assertThat(check.check(Map.of(1, at(0, 0, 10), 2, at(18.33, 8, 10)), 1)).isEmpty();
+        assertThat(check.minimumSeparation()).hasValueSatisfying(s ->
+                assertThat(s.distance3dM()).isCloseTo(8, within(1e-9)));
+    }
 }
