@@ -22,9 +22,15 @@ final class CommandTracker {
     private int retriesLeft;
     private boolean freeResend;
 
+    /**
+     * The shortest wait for an answer in wall time. A reply's delay is wall time (scheduling, a busy CPU), so at a
+     * high speed-up a purely simulated timeout would re-send orders whose answers are merely on their way.
+     */
+    static final Duration MIN_WALL_TIMEOUT = Duration.ofMillis(400);
+
     CommandTracker(SimClock clock, Duration timeout, int retries) {
         this.clock = clock;
-        this.timeoutNanos = timeout.toNanos();
+        this.timeoutNanos = Math.max(timeout.toNanos(), (long) (MIN_WALL_TIMEOUT.toNanos() * clock.speedup()));
         this.retries = retries;
     }
 

@@ -7,7 +7,8 @@ import java.time.Duration;
  * Settings of the {@link MavController}.
  *
  * @param udpBind           where the controller's UDP socket binds (port 0: any free port)
- * @param commandTimeout    simulated time to wait for an answer before re-sending an order
+ * @param commandTimeout    simulated time to wait for an answer before re-sending an order (at least 0.4 s of
+ *                          wall time, so a busy CPU at a high speed-up is not taken for a lost answer)
  * @param retries           re-sends of an unanswered order before it fails with TIMEOUT
  * @param streamRateHz      rate asked for every telemetry stream (REQUEST_DATA_STREAM)
  * @param tcpConnectTimeout wall time to keep trying to connect to a TCP vehicle that may not listen yet

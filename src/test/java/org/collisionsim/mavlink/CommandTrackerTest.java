@@ -244,4 +244,27 @@ class CommandTrackerTest {
         assertThat(inFlight).isCompletedWithValue(CommandResult.LINK_LOST);
         assertThat(queued.future.join().result()).isEqualTo(CommandResult.LINK_LOST);
     }
+
+    @Test
+    void atAHighSpeedUpAnOrderWaitsAtLeastTheWallTimeFloorBeforeItIsSentAgain() {
+        ManualClock fast = new ManualClock();
+        org.collisionsim.clock.SimClock twentyTimes = new org.collisionsim.clock.SimClock() {
+            public long nanos() { return fast.nanos(); }
+            public double speedup() { return 20; }
+            public void sleep(Duration d) { fast.advance(d); }
+        };
+        FakeLink fastLink = new FakeLink(fast);
+        CommandTracker t = new CommandTracker(twentyTimes, Duration.ofMillis(1500), 3);
+        t.submit(new CommandOrder("take-off", CommandOrder.CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 20));
+        t.onPacket(heartbeat(CopterMode.GUIDED), fastLink);
+        assertThat(fastLink.sentOf(CommandLong.class)).hasSize(1);
+
+        fast.advanceMillis(1501);           // the simulated timeout, but only 75 ms of wall time
+        t.tick(fastLink);
+        assertThat(fastLink.sentOf(CommandLong.class)).hasSize(1);
+
+        fast.advanceMillis(8000 - 1501 + 1); // 0.4 s of wall time at 20x
+        t.tick(fastLink);
+        assertThat(fastLink.sentOf(CommandLong.class)).hasSize(2);
+    }
 }
