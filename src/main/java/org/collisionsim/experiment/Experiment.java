@@ -304,6 +304,9 @@ public final class Experiment {
             if (died.isDone()) {
                 throw new RunAbort("drone " + r.id + " died: " + died.getNow("unknown reason"));
             }
+            if (r.drone.silent()) {
+                throw new RunAbort("drone " + r.id + " stopped answering (no MAVLink message for the link timeout)");
+            }
         }
     }
 

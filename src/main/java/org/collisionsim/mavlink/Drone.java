@@ -63,7 +63,7 @@ public final class Drone {
     private int targetSystem = 1;
     private int targetComponent = 1;
     private boolean missionIntPreferred = true;
-    private long lastPacketNanos = -1;
+    private volatile long lastPacketNanos = -1;
     private long streamRequestNanos = -1;
     private long lastOverrideNanos = Long.MIN_VALUE / 2; // "long ago", without overflow in now - last
     private long lastGcsHeartbeatNanos = Long.MIN_VALUE / 2;
@@ -91,6 +91,11 @@ public final class Drone {
     }
 
     /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
+    /** Whether the drone, once online, has sent nothing for the link timeout: it is lost. */
+    public boolean silent() {
+        return online() && clock.nanos() - lastPacketNanos > config.linkTimeout().toNanos();
+    }
+
     public String lastStatusText() {
         return lastStatusText;
     }

@@ -98,7 +98,7 @@ class AbortTest {
         assertThat(r.outcome()).as(log::toString).isEqualTo("aborted");
         assertThat(Outcome.valueOf(r.outcome().toUpperCase(java.util.Locale.ROOT)).exitCode()).isEqualTo(4);
         // a silent emulated copter does not "die" (that is a failed socket): its stillness is what gives it away
-        assertThat(r.abortReason()).as(log::toString).isEqualTo("drone 1 made no progress for 60 s");
+        assertThat(r.abortReason()).as(log::toString).isEqualTo("drone 1 stopped answering (no MAVLink message for the link timeout)");
         DroneResult d1 = r.drones().get(0);
         DroneResult d2 = r.drones().get(1);
         assertThat(d1.landed()).isFalse();
