@@ -346,6 +346,7 @@ public final class Experiment {
 
     private void shutDown() {
         for (DroneRun r : runs) {
+            controller.detach(r.drone); // first, so that the vehicle going away is no lost link
             r.vehicle.close();
         }
     }

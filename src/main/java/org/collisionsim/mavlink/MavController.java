@@ -37,6 +37,8 @@ public final class MavController implements AutoCloseable {
     private final SimClock clock;
     private final MavControllerConfig config;
     private final List<Drone> drones = new CopyOnWriteArrayList<>();
+    /** Per attached drone, what {@link #detach} must do on the I/O thread. */
+    private final Map<Drone, Runnable> detachers = new java.util.concurrent.ConcurrentHashMap<>();
     private final Queue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final AtomicLong controllerDropped = new AtomicLong();
     private final ByteBuffer readBuffer = ByteBuffer.allocate(65536);
@@ -96,6 +98,10 @@ public final class MavController implements AutoCloseable {
                     udpBySource.put(address, drone);
                 }
             });
+            detachers.put(drone, () -> {
+                udpAwaitingPort.values().remove(peer);
+                udpBySource.values().remove(drone);
+            });
         } else {
             TcpPeer peer = new TcpPeer(address, System.nanoTime() + config.tcpConnectTimeout().toNanos());
             drone = new Drone(droneId, clock, config, peer::send);
@@ -104,12 +110,35 @@ public final class MavController implements AutoCloseable {
                 tcpPeers.add(peer);
                 peer.connect();
             });
+            detachers.put(drone, () -> {
+                tcpPeers.remove(peer);
+                peer.closeChannel();
+            });
         }
         drones.add(drone);
         if (selector != null) {
             selector.wakeup();
         }
         return drone;
+    }
+
+    /**
+     * Stops talking to a drone, before its vehicle is shut down: its connection closes from this side, so the
+     * vehicle going away is not reported as a lost link; its pending orders fail with LINK_LOST.
+     */
+    public void detach(Drone drone) {
+        Runnable detacher = detachers.remove(drone);
+        if (detacher == null) {
+            return;
+        }
+        drones.remove(drone);
+        tasks.add(() -> {
+            detacher.run();
+            drone.linkLost();
+        });
+        if (selector != null) {
+            selector.wakeup();
+        }
     }
 
     public List<Drone> drones() {
@@ -327,7 +356,7 @@ public final class MavController implements AutoCloseable {
                     readBuffer.clear();
                     int n = channel.read(readBuffer);
                     if (n < 0) {
-                        System.err.println("warning: drone " + drone.id() + ": " + address + " closed the connection");
+                        warn("closed the connection");
                         closeChannel();
                         drone.linkLost();
                         return;
@@ -342,10 +371,17 @@ public final class MavController implements AutoCloseable {
                 if (k.isValid() && (k.interestOps() & SelectionKey.OP_CONNECT) != 0) {
                     connectFailed(e);
                 } else {
-                    System.err.println("warning: drone " + drone.id() + ": " + address + ": " + e);
+                    warn(e.toString());
                     closeChannel();
                     drone.linkLost();
                 }
+            }
+        }
+
+        /** Once the drone is detached, whatever its connection does is expected. */
+        private void warn(String what) {
+            if (detachers.containsKey(drone)) {
+                System.err.println("warning: drone " + drone.id() + ": " + address + " " + what);
             }
         }
 

@@ -178,4 +178,26 @@ class MavControllerTest {
         controller.close();
         assertThat(result(f)).isEqualTo(CommandResult.LINK_LOST);
     }
+
+    @Test
+    void detachClosesTheConnectionFromThisSideAndFailsPendingOrders() throws Exception {
+        // 127.0.0.2: the late-listening test above probes a free port on 127.0.0.1, which this one must not take
+        InetAddress loopback2 = InetAddress.getByName("127.0.0.2");
+        try (ServerSocket vehicle = new ServerSocket(0, 1, loopback2)) {
+            controller.start();
+            Drone drone = controller.attach(1, new MavEndpoint.Tcp(
+                    new InetSocketAddress(loopback2, vehicle.getLocalPort())));
+            try (java.net.Socket accepted = vehicle.accept()) {
+                CompletableFuture<CommandResult> pending = drone.arm(); // never answered
+                controller.detach(drone);
+                assertThat(result(pending)).isEqualTo(CommandResult.LINK_LOST);
+                accepted.setSoTimeout(10_000);
+                java.io.InputStream in = accepted.getInputStream();
+                while (in.read() >= 0) {
+                    // whatever the controller sent before it let go; the end of stream is what counts
+                }
+                assertThat(controller.drones()).doesNotContain(drone);
+            }
+        }
+    }
 }
