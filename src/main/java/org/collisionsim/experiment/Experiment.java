@@ -39,6 +39,8 @@ public final class Experiment {
 
     /** Altitude fraction at which a take-off counts as done (SPEC §3). */
     private static final double TAKE_OFF_DONE = 0.95;
+    /** A vehicle clock this far from the simulation clock makes the reported times wrong enough to say so. */
+    private static final double CLOCK_RATE_TOLERANCE = 0.03;
     /** The experiment thread wakes at least this often (wall) to check deadlines and dead vehicles. */
     private static final long WAKE_MS = 100;
 
@@ -127,6 +129,7 @@ public final class Experiment {
                 collisionTask.cancel(false);
             }
             avoidance.close();
+            reportSlowVehicles();
             enter(Phase.SHUTTING_DOWN);
         }
         RunResult result = result(abortReason);
@@ -281,6 +284,22 @@ public final class Experiment {
             }
         } catch (RunAbort interrupted) {
             event("stopped waiting for the landings: " + interrupted.getMessage());
+        }
+    }
+
+    /**
+     * The simulation clock assumes every vehicle runs exactly speed-up times wall time; a SITL process starved of
+     * CPU runs slower, its flight lasts longer on the simulation clock than on its own, and the drones no longer
+     * share one time line.
+     */
+    private void reportSlowVehicles() {
+        for (DroneRun r : runs) {
+            double rate = r.drone.vehicleClockRate();
+            if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
+                event(String.format(java.util.Locale.ROOT, "warning: drone %d ran at %.2f of the simulation clock "
+                        + "(speed-up %.1f asked, about %.1f delivered): its times are overstated; use a lower "
+                        + "--speedup", r.id, rate, config.speedup(), rate * config.speedup()));
+            }
         }
     }
 

@@ -53,12 +53,14 @@ public final class Drone {
     private final Queue<Order<?>> requested = new ConcurrentLinkedQueue<>();
     private final List<DroneListener> listeners = new CopyOnWriteArrayList<>();
     private final Link link = new Link();
+    private final VehicleClockRate clockRate = new VehicleClockRate();
 
     private volatile DroneState state = new DroneState(new GeoPoint(0, 0, 0), 0, 0, 0, 0, 0, CopterMode.UNKNOWN,
             false, false, -1, -1, -1);
     private volatile boolean online;
     private volatile boolean overrideActive;
     private volatile String lastStatusText = "";
+    private volatile double vehicleClockRate = Double.NaN;
     private int targetSystem = 1;
     private int targetComponent = 1;
     private boolean missionIntPreferred = true;
@@ -92,6 +94,14 @@ public final class Drone {
     /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
     public String lastStatusText() {
         return lastStatusText;
+    }
+
+    /**
+     * Vehicle seconds per simulated second, measured from GLOBAL_POSITION_INT.time_boot_ms, or NaN until ten
+     * simulated seconds of telemetry; under 1 when the vehicle could not keep up with the requested speed-up.
+     */
+    public double vehicleClockRate() {
+        return vehicleClockRate;
     }
 
     public void addListener(DroneListener listener) {
@@ -362,6 +372,8 @@ public final class Drone {
                 requestStreams(); // SITL sends only HEARTBEAT until asked
             }
         } else if (payload instanceof GlobalPositionInt p) {
+            clockRate.sample(p.timeBootMs(), clock.nanos());
+            vehicleClockRate = clockRate.rate();
             double vn = p.vx() / 100.0;
             double ve = p.vy() / 100.0;
             double heading = p.hdg() == 0xFFFF ? s.headingDeg() : p.hdg() / 100.0;
