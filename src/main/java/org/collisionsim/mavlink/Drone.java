@@ -374,6 +374,9 @@ public final class Drone {
         } else if (payload instanceof GlobalPositionInt p) {
             clockRate.sample(p.timeBootMs(), clock.nanos());
             vehicleClockRate = clockRate.rate();
+            if (p.lat() == 0 && p.lon() == 0) {
+                return; // ArduCopter's "no position yet", sent for the first seconds after boot
+            }
             double vn = p.vx() / 100.0;
             double ve = p.vy() / 100.0;
             double heading = p.hdg() == 0xFFFF ? s.headingDeg() : p.hdg() / 100.0;
