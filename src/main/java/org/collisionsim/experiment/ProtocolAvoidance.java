@@ -6,7 +6,6 @@ import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.SplittableRandom;
 import java.util.concurrent.ScheduledFuture;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.avoidance.BeaconPlanner;
@@ -16,39 +15,36 @@ import org.collisionsim.avoidance.ProtocolConfigLoader;
 import org.collisionsim.avoidance.ProtocolState;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.Utm;
-import org.collisionsim.link.LinkModel;
 import org.collisionsim.mavlink.Drone;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.report.BeaconStats;
 
 /**
- * The beacon-based collision avoidance protocol of SPEC §8 in a run: one Broker, and per drone a Beaconing and a
+ * The beacon-based collision avoidance protocol of SPEC §8 in a run: the Broker, and per drone a Beaconing and a
  * CollisionDetector. Beaconing starts once every drone has a GPS fix; the detectors act only during the test, so
  * that set-up and take-off are never interrupted.
  */
 public final class ProtocolAvoidance implements Avoidance {
 
     private final ProtocolConfig config;
-    private final LinkModel link;
-    private final long seed;
+    private final Broker broker;
     private final SimScheduler scheduler;
     private final Utm utm;
     private final Map<Integer, List<MissionItem>> uploads;
     private final ExperimentListener listener;
     private final List<DroneProtocol> drones = new ArrayList<>();
-    private BeaconExchange exchange;
-    private Broker broker;
     private ScheduledFuture<?> stepTask;
     private volatile boolean closed;
 
     /**
+     * @param broker  already listening (bound before the vehicles boot, so a taken port fails at once); its owner
+     *                closes it
      * @param uploads the mission each drone flies, as uploaded (seq 0 home), by drone id
      */
-    public ProtocolAvoidance(ProtocolConfig config, LinkModel link, long seed, SimScheduler scheduler, Utm utm,
+    public ProtocolAvoidance(ProtocolConfig config, Broker broker, SimScheduler scheduler, Utm utm,
                              Map<Integer, List<MissionItem>> uploads, ExperimentListener listener) {
         this.config = config;
-        this.link = link;
-        this.seed = seed;
+        this.broker = broker;
         this.scheduler = scheduler;
         this.utm = utm;
         this.uploads = Map.copyOf(uploads);
@@ -64,16 +60,14 @@ public final class ProtocolAvoidance implements Avoidance {
     public Map<String, String> describe() {
         Map<String, String> m = new LinkedHashMap<>();
         m.put("protocol", "on");
-        m.put("link", link.spec());
+        m.put("link", broker.exchange().link().spec());
         ProtocolConfigLoader.toProperties(config).forEach((k, v) -> m.put("protocol." + k, v));
         return m;
     }
 
     @Override
     public synchronized void start(List<Drone> fleet) {
-        exchange = new BeaconExchange(link, config.beaconExpiration(), new SplittableRandom(seed));
         try {
-            broker = Broker.start(config.brokerAddress(), exchange, scheduler);
             for (Drone d : fleet) {
                 DroneProtocol p = new DroneProtocol(d, uploads.get(d.id()), utm, config, scheduler, listener);
                 p.startBeaconing(new BeaconPlanner(d.id(), config, p), config, broker.address());
@@ -95,7 +89,7 @@ public final class ProtocolAvoidance implements Avoidance {
     private void stepAll() {
         long now = scheduler.clock().nanos();
         for (DroneProtocol p : drones) {
-            p.step(now, exchange);
+            p.step(now, broker.exchange());
         }
     }
 
@@ -130,10 +124,7 @@ public final class ProtocolAvoidance implements Avoidance {
 
     @Override
     public BeaconStats beaconStats() {
-        if (exchange == null) {
-            return BeaconStats.NONE;
-        }
-        BeaconExchange.Stats s = exchange.stats();
+        BeaconExchange.Stats s = broker.exchange().stats();
         long sent = drones.stream().mapToLong(DroneProtocol::beaconsSent).sum();
         return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed());
     }
@@ -148,12 +139,5 @@ public final class ProtocolAvoidance implements Avoidance {
             stepTask.cancel(false);
         }
         drones.forEach(DroneProtocol::finish);
-        if (broker != null) {
-            try {
-                broker.close();
-            } catch (IOException e) {
-                listener.event("broker did not close: " + e.getMessage(), scheduler.clock().seconds());
-            }
-        }
     }
 }

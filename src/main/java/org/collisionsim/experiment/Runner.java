@@ -4,6 +4,9 @@ import java.io.IOException;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.SplittableRandom;
+import org.collisionsim.avoidance.BeaconExchange;
+import org.collisionsim.avoidance.Broker;
 import org.collisionsim.avoidance.CollisionCheck;
 import org.collisionsim.clock.ScaledClock;
 import org.collisionsim.clock.SimClock;
@@ -45,13 +48,16 @@ public final class Runner {
     public RunResult run(RunSpec spec, ExperimentListener listener) throws InputException, IOException {
         SimClock clock = new ScaledClock(spec.experiment().speedup());
         try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
+             // Bound before any vehicle boots, so a taken port fails at once; null without the protocol.
+             Broker broker = spec.protocolOn() ? Broker.start(spec.protocol().brokerAddress(),
+                     new BeaconExchange(spec.link(), spec.protocol().beaconExpiration(),
+                             new SplittableRandom(spec.experiment().seed())), scheduler) : null;
              VehicleBackend backend = backends.create(spec, clock);
              MavController controller = new MavController(clock, MavControllerConfig.defaults())) {
             controller.start();
             Utm utm = Utm.containing(spec.scenario().mission(1).start());
-            Avoidance avoidance = spec.protocolOn()
-                    ? new ProtocolAvoidance(spec.protocol(), spec.link(), spec.experiment().seed(), scheduler, utm,
-                    uploads(spec), listener)
+            Avoidance avoidance = broker != null
+                    ? new ProtocolAvoidance(spec.protocol(), broker, scheduler, utm, uploads(spec), listener)
                     : new NoAvoidance();
             Experiment experiment = new Experiment(spec.scenario(), spec.experiment(), clock, scheduler, backend,
                     controller, avoidance, CollisionCheck.of(spec.protocol()), spec.protocol().collisionCheckPeriod(),
