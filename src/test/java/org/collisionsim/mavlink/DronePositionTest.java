@@ -12,7 +12,7 @@ class DronePositionTest {
 
     private final ManualClock clock = new ManualClock();
     private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { });
-    private final MavCodec vehicle = new MavCodec();
+    private final MavCodec vehicle = new MavCodec(1, 1, MavCodec.Version.V1);
 
     private void receive(Object payload) {
         byte[] frame = vehicle.encode(payload);
