@@ -50,6 +50,8 @@ public final class CollisionDetector {
     private long lastStepNanos;
     private boolean stepped;
     private boolean waitDone;
+    /** In STAND_STILL: the stop order, or the last step that saw this drone still moving. */
+    private long lastMovingNanos;
     private boolean waitingForThird;
     private long deafUntilNanos = Long.MIN_VALUE;
     private UtmPoint stoppedDrone;
@@ -121,6 +123,7 @@ public final class CollisionDetector {
         avoidingId = otherId;
         waitingForThird = third;
         waitDone = false;
+        lastMovingNanos = now;
         enter(now, t, fired);
         actions.stop();
     }
@@ -140,7 +143,14 @@ public final class CollisionDetector {
             waitingForThird = false; // the drone I waited for turns to me: an ordinary two-drone case now
         }
         if (!waitDone) {
-            if (now - enteredNanos < standStillWaitNanos) {
+            // The wait counts from when the drone has stopped, not from the order (thesis §8: "una vez se ha
+            // detenido el dron se espera un tiempo"): deciding while still braking toward the other's route
+            // would let it pass closer than the safe distance.
+            if (in.speedMps() >= ARRIVAL_SPEED_MPS) {
+                lastMovingNanos = now;
+                return;
+            }
+            if (now - lastMovingNanos < standStillWaitNanos) {
                 return;
             }
             waitDone = true;
@@ -155,7 +165,8 @@ public final class CollisionDetector {
             return;
         }
         if (myId < avoidingId) {
-            if (b.state() == ProtocolState.STAND_STILL && isAvoidingMe(b)) {
+            // Its route is known once it has stopped too: a beacon of a drone still braking starts behind it.
+            if (b.state() == ProtocolState.STAND_STILL && isAvoidingMe(b) && b.speedMps() < ARRIVAL_SPEED_MPS) {
                 List<UtmPoint> route = toUtm(b.points(), in.position());
                 if (!safePointFinder.isOnRoute(in.position(), route)) {
                     enter(now, Transition.T5_GO_ON_PLEASE, fired);

@@ -34,6 +34,7 @@ public final class ProtocolAvoidance implements Avoidance {
     private final ExperimentListener listener;
     private final List<DroneProtocol> drones = new ArrayList<>();
     private ScheduledFuture<?> stepTask;
+    private volatile long testStartNanos;
     private volatile boolean closed;
 
     /**
@@ -81,6 +82,7 @@ public final class ProtocolAvoidance implements Avoidance {
 
     @Override
     public synchronized void testStarted(long simNanos) {
+        testStartNanos = simNanos;
         if (!closed) {
             stepTask = scheduler.every(config.riskCheckPeriod(), this::stepAll);
         }
@@ -101,6 +103,10 @@ public final class ProtocolAvoidance implements Avoidance {
     @Override
     public Map<String, Double> stateTimesS(int droneId, long untilNanos) {
         EnumMap<ProtocolState, Long> nanos = drone(droneId).detector().stateTimesNanos();
+        // The detector counts between its steps; the rest of the flight (before its first step, the final
+        // landing, when it takes no orders) is normal flight.
+        long stepped = nanos.values().stream().mapToLong(Long::longValue).sum();
+        nanos.merge(ProtocolState.NORMAL, Math.max(0, untilNanos - testStartNanos - stepped), Long::sum);
         Map<String, Double> out = new LinkedHashMap<>();
         nanos.forEach((s, n) -> out.put(s.name(), n / 1e9));
         return out;

@@ -5,6 +5,8 @@ import static org.assertj.core.api.Assertions.within;
 import static org.collisionsim.avoidance.Fixtures.E0;
 import static org.collisionsim.avoidance.Fixtures.N0;
 import static org.collisionsim.avoidance.Fixtures.at;
+import static org.collisionsim.avoidance.Fixtures.beacon;
+import static org.collisionsim.avoidance.Fixtures.point;
 import static org.collisionsim.avoidance.Fixtures.flying;
 import static org.collisionsim.avoidance.Fixtures.holding;
 import static org.collisionsim.avoidance.Fixtures.utm;
@@ -189,6 +191,30 @@ class CollisionDetectorTest {
         assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE)).isEmpty();
         after(1);
         assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE)).startsWith(T4_STAND_STILL_WAITED);
+    }
+
+    @Test
+    void t4TheStandStillWaitCountsFromWhenTheDroneHasStopped() {
+        lowerStandsStill();
+        after(3);
+        Beacon ownBraking = holding(1, STAND_STILL, 2, ME);
+        assertThat(step(lower, ME, 2.0, ownBraking, HIGHER_STILL_ON_MY_LINE)).isEmpty(); // still braking at 3 s
+        after(4);
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE)).isEmpty(); // 7 s after the order, 4 s stopped
+        after(1);
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE)).containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
+    }
+
+    @Test
+    void t5T6TheLowerDecidesOnlyOnceTheHigherHasStoppedToo() {
+        lowerStandsStill();
+        after(5);
+        Beacon higherStillBraking = beacon(2, STAND_STILL, 1, 3.0, 0,
+                List.of(point(utm(100, 50)), point(utm(-300, 50))));
+        assertThat(stepStill(lower, ME, higherStillBraking)).containsExactly(T4_STAND_STILL_WAITED);
+        after(1);
+        Beacon higherStopped = holding(2, STAND_STILL, 1, utm(100, 50), utm(-300, 50));
+        assertThat(stepStill(lower, ME, higherStopped)).containsExactly(T5_GO_ON_PLEASE);
     }
 
     @Test
