@@ -51,6 +51,10 @@ public final class EmulatorHost implements AutoCloseable {
     private final ByteBuffer readBuffer = ByteBuffer.allocate(MAX_DATAGRAM);
     private final AtomicLong badFramesOfClosed = new AtomicLong();
     private volatile boolean closed;
+    // written by the loop thread only, read by anyone (LoopStats)
+    private volatile long ticks;
+    private volatile long tickBusyWallNanos;
+    private volatile long advancedSimNanos;
 
     public EmulatorHost(SimClock clock, EmulatorOptions options) throws IOException {
         this.clock = clock;
@@ -126,6 +130,21 @@ public final class EmulatorHost implements AutoCloseable {
         } catch (IOException e) {
             return badFramesOfClosed.get();
         }
+    }
+
+    /**
+     * How the loop keeps up with the clock, for benchmarks. The copters integrate whatever interval a tick covers,
+     * so a late loop does not slow simulated time: it shows as {@code advancedSimNanos} falling behind the clock.
+     *
+     * @param ticks             physics ticks run so far
+     * @param busyWallNanos     wall time spent inside those ticks (advancing, encoding, sending)
+     * @param advancedSimNanos  the simulated time the copters were advanced to by the last tick
+     */
+    public record LoopStats(long ticks, long busyWallNanos, long advancedSimNanos) {
+    }
+
+    public LoopStats loopStats() {
+        return new LoopStats(ticks, tickBusyWallNanos, advancedSimNanos);
     }
 
     /** Closes every copter's socket and stops the thread. */
@@ -219,6 +238,7 @@ public final class EmulatorHost implements AutoCloseable {
     }
 
     private void tick() {
+        long wall0 = System.nanoTime();
         long now = clock.nanos();
         for (Entry c : new ArrayList<>(copters)) {
             try {
@@ -229,6 +249,9 @@ public final class EmulatorHost implements AutoCloseable {
                 c.shutDown("emulated copter failed: " + e);
             }
         }
+        advancedSimNanos = now;
+        tickBusyWallNanos += System.nanoTime() - wall0;
+        ticks++;
     }
 
     /** One copter, its codec and socket(s); every method except the HostedCopter ones runs on the loop thread. */

@@ -148,4 +148,21 @@ class EmulatorHostTest {
         assertThat(EmulatorHost.sitlTcpAddress(1).getPort()).isEqualTo(5760);
         assertThat(EmulatorHost.sitlTcpAddress(3).getPort()).isEqualTo(5780);
     }
+
+    @Test
+    void loopStatsShowTheSimulatedTimeTheCoptersReached() throws Exception {
+        org.collisionsim.clock.ManualClock clock = new org.collisionsim.clock.ManualClock();
+        try (EmulatorHost host = new EmulatorHost(clock, EmulatorOptions.arduCopter357())) {
+            host.addUdp(CopterHarness.HOME, 0, new InetSocketAddress(InetAddress.getLoopbackAddress(), 9));
+            clock.advanceMillis(7_000);
+            long end = System.currentTimeMillis() + DEADLINE_MS;
+            while (host.loopStats().advancedSimNanos() < 7_000_000_000L && System.currentTimeMillis() < end) {
+                java.util.concurrent.locks.LockSupport.parkNanos(1_000_000);
+            }
+            EmulatorHost.LoopStats s = host.loopStats();
+            assertThat(s.advancedSimNanos()).isEqualTo(7_000_000_000L);
+            assertThat(s.ticks()).isPositive();
+            assertThat(s.busyWallNanos()).isPositive();
+        }
+    }
 }
