@@ -1,0 +1,171 @@
+package org.collisionsim.cli;
+
+import java.io.PrintWriter;
+import java.time.Duration;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.collisionsim.avoidance.BrokerBenchmark;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.experiment.ExperimentListener;
+import org.collisionsim.experiment.FlightBenchmark;
+import org.collisionsim.experiment.Outcome;
+import org.collisionsim.experiment.Phase;
+import org.collisionsim.link.LinkModels;
+import org.collisionsim.mission.InputException;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code collisionsim bench flight|broker}: load tests, described in docs/performance.md. */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'broker' "
+                + "loads the beacon broker with N drones. See docs/performance.md.",
+        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class})
+final class BenchCommand implements Runnable {
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+
+    private static double positive(String option, double value) throws InputException {
+        if (!(value > 0) || Double.isInfinite(value)) {
+            throw new InputException(option + ": must be a positive number, got " + value);
+        }
+        return value;
+    }
+
+    private static Duration seconds(String option, double value) throws InputException {
+        return Duration.ofNanos((long) (positive(option, value) * 1e9));
+    }
+
+    private static int drones(int n) throws InputException {
+        if (n < 1) {
+            throw new InputException("--drones: must be at least 1, got " + n);
+        }
+        return n;
+    }
+
+    private static void line(PrintWriter out, String label, String format, Object... values) {
+        out.printf(Locale.ROOT, "%-26s %s%n", label + ":", String.format(Locale.ROOT, format, values));
+    }
+
+    @Command(name = "flight", mixinStandardHelpOptions = true,
+            description = "Fly N emulated drones (real UDP, one controller) through boot, setup, take-off and a "
+                    + "measured window of the test, then land them. Exit code 4 if the run aborted.")
+    static final class Flight implements Callable<Integer> {
+
+        @Spec
+        CommandSpec spec;
+
+        @Option(names = "--drones", paramLabel = "N", required = true, description = "How many drones.")
+        int drones;
+
+        @Option(names = "--speedup", paramLabel = "S", defaultValue = "1",
+                description = "Simulated seconds per wall second (default ${DEFAULT-VALUE}).")
+        double speedup;
+
+        @Option(names = "--duration", paramLabel = "S", defaultValue = "60",
+                description = "Measured window, simulated seconds of the test (default ${DEFAULT-VALUE}).")
+        double durationS;
+
+        @Override
+        public Integer call() throws Exception {
+            PrintWriter out = spec.commandLine().getOut();
+            FlightBenchmark bench = new FlightBenchmark(drones(drones), positive("--speedup", speedup),
+                    seconds("--duration", durationS), phases(out));
+            out.printf(Locale.ROOT, "bench flight: %d emulated drones, speed-up %s, window %s s%n", drones,
+                    speedup, durationS);
+            out.flush();
+            FlightBenchmark.Result r = bench.run();
+            out.println();
+            line(out, "drones", "%d", r.drones());
+            line(out, "speed-up", "%s", r.speedup());
+            line(out, "outcome", "%s%s", r.outcome(), r.abortReason() == null ? "" : " (" + r.abortReason() + ")");
+            line(out, "window", "%.1f s simulated, %.1f s wall", r.windowSimS(), r.windowWallS());
+            line(out, "real-time ratio", "%.3f (position reports received / expected)", r.realTimeRatio());
+            line(out, "emulator time ratio", "%.3f (emulator thread busy %.0f %%)", r.emulatorRatio(),
+                    r.emulatorBusyPercent());
+            line(out, "CPU per drone", "%.3f %% of a core (process %.0f %%)", r.cpuPercentPerDrone(),
+                    r.processCpuPercent());
+            line(out, "resident MB per drone", "%.2f (total RSS %.0f MB, JVM baseline %.0f MB)", r.rssMbPerDrone(),
+                    r.rssBytes() / 1e6, r.rssBaselineBytes() / 1e6);
+            line(out, "telemetry received", "%.0f messages/s", r.telemetryPerSecond());
+            line(out, "controller frames dropped", "%d", r.framesDropped());
+            out.flush();
+            return Outcome.COMPLETED.label().equals(r.outcome()) ? 0 : Outcome.ABORTED.exitCode();
+        }
+
+        /** Phases only: per-drone lines would be thousands. */
+        private static ExperimentListener phases(PrintWriter out) {
+            return new ExperimentListener() {
+                @Override
+                public void phase(Phase phase, double simS) {
+                    out.printf(Locale.ROOT, "[%8.1f s] phase: %s%n", simS, phase.label());
+                    out.flush();
+                }
+
+                @Override
+                public void waypointReached(int droneId, int seq, double simS) {
+                }
+
+                @Override
+                public void event(String text, double simS) {
+                }
+            };
+        }
+    }
+
+    @Command(name = "broker", mixinStandardHelpOptions = true,
+            description = "Load the beacon broker with N drones flying over a square area, each sending a full "
+                    + "beacon every beacon period over loopback UDP.")
+    static final class Broker implements Callable<Integer> {
+
+        @Spec
+        CommandSpec spec;
+
+        @Option(names = "--drones", paramLabel = "N", required = true, description = "How many drones.")
+        int drones;
+
+        @Option(names = "--duration", paramLabel = "S", defaultValue = "20",
+                description = "Wall seconds to run (default ${DEFAULT-VALUE}).")
+        double durationS;
+
+        @Option(names = "--area", paramLabel = "M", defaultValue = "5000",
+                description = "Side of the square the drones fly over, metres (default ${DEFAULT-VALUE}).")
+        double areaM;
+
+        @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a", defaultValue = "80211a",
+                description = "Wireless link model (default ${DEFAULT-VALUE}).")
+        String link;
+
+        @Override
+        public Integer call() throws Exception {
+            PrintWriter out = spec.commandLine().getOut();
+            int n = drones(drones);
+            if (n > Short.MAX_VALUE) {
+                throw new InputException("--drones: at most " + Short.MAX_VALUE + ", got " + n);
+            }
+            BrokerBenchmark bench = new BrokerBenchmark(n, positive("--area", areaM), LinkModels.parse(link),
+                    ProtocolConfig.defaults(), 1);
+            out.printf(Locale.ROOT, "bench broker: %d drones over %.0f m, link %s, %s s%n", n, areaM, link,
+                    durationS);
+            out.flush();
+            BrokerBenchmark.Result r = bench.run(seconds("--duration", durationS));
+            line(out, "drones", "%d", r.drones());
+            line(out, "wall", "%.1f s", r.wall().toNanos() / 1e9);
+            line(out, "beacons sent / handled", "%d / %d", r.beaconsSent(), r.beaconsHandled());
+            line(out, "beacons per second", "%.0f handled", r.beaconsPerSecond());
+            line(out, "decisions per second", "%.0f (delivered %.1f %%)", r.decisionsPerSecond(),
+                    100 * r.deliveredFraction());
+            line(out, "CPU", "process %.1f %%, broker thread %.1f %% of a core", r.processCpuPercent(),
+                    r.brokerCpuPercent());
+            out.flush();
+            return 0;
+        }
+    }
+}

@@ -1,0 +1,241 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.concurrent.atomic.LongAdder;
+import org.collisionsim.avoidance.CollisionCheck;
+import org.collisionsim.avoidance.ProtocolConfig;
+import org.collisionsim.clock.ScaledClock;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.geo.GeoPoint;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.geo.UtmPoint;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.mavlink.DroneListener;
+import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mavlink.MavController;
+import org.collisionsim.mavlink.MavControllerConfig;
+import org.collisionsim.mavlink.MavStats;
+import org.collisionsim.mission.Mission;
+import org.collisionsim.mission.MissionItem;
+import org.collisionsim.mission.Scenario;
+import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.emulator.EmulatorHost;
+import org.collisionsim.vehicle.emulator.EmulatorOptions;
+
+/**
+ * Load test of the flight path ({@code bench flight --drones N}): N emulated copters over real UDP and one
+ * {@link MavController}, flown through the whole {@link Experiment} lifecycle without avoidance. The drones stand
+ * on a line {@value #SPACING_M} m apart and fly north and back at {@value #ALTITUDE_M} m, at 5 to 10 m/s, on legs
+ * sized so that they are still flying when the measured window ends. The window is the first {@code window} of
+ * simulated time of the test; figures are taken at its start and end (see docs/performance.md).
+ */
+public final class FlightBenchmark {
+
+    public static final double SPACING_M = 30;
+    public static final double ALTITUDE_M = 10;
+    /** The thesis' reference home. */
+    static final GeoPoint ORIGIN = new GeoPoint(39.48002291664762, -0.349832986208919, 0);
+    /** Boot is not what is measured: a short EKF warm-up instead of SITL's 35 s. */
+    private static final Duration GPS_WARMUP = Duration.ofSeconds(5);
+    /** WPNAV_ACCEL's default, 100 cm/s². */
+    private static final double ACCEL_MPS2 = 1.0;
+    /** Flight left after the window, so that no drone lands inside it. */
+    private static final double TAIL_S = 8;
+    private static final double MIN_LEG_M = 20;
+
+    /**
+     * @param outcome             how the experiment ended (completed, aborted)
+     * @param abortReason         why it aborted, else null
+     * @param windowSimS          simulated seconds measured (less than asked if the test ended first)
+     * @param windowWallS         wall seconds of that window
+     * @param realTimeRatio       position reports the controller received per drone per simulated second, divided
+     *                            by the stream rate asked for
+     * @param emulatorRatio       simulated time the emulated copters advanced over the clock's simulated time
+     * @param emulatorBusyPercent wall time the emulator thread spent in physics ticks, percent of the window
+     * @param processCpuPercent   CPU of the whole process, percent of one core
+     * @param rssBaselineBytes    resident memory before anything was started (the JVM alone); -1 unknown
+     * @param rssBytes            resident memory at the end of the window; -1 unknown
+     * @param telemetryPerSecond  MAVLink frames the controller decoded per wall second
+     * @param framesDropped       frames the controller dropped in the window (bad, unroutable, unsendable)
+     */
+    public record Result(int drones, double speedup, String outcome, String abortReason, double windowSimS,
+                         double windowWallS, double realTimeRatio, double emulatorRatio, double emulatorBusyPercent,
+                         double processCpuPercent, long rssBaselineBytes, long rssBytes, double telemetryPerSecond,
+                         long framesDropped) {
+
+        public double cpuPercentPerDrone() {
+            return processCpuPercent / drones;
+        }
+
+        public double rssMbPerDrone() {
+            return rssBytes < 0 ? Double.NaN : rssBytes / 1e6 / drones;
+        }
+    }
+
+    private final int drones;
+    private final double speedup;
+    private final Duration window;
+    private final ExperimentListener listener;
+
+    public FlightBenchmark(int drones, double speedup, Duration window, ExperimentListener listener) {
+        if (drones < 1) {
+            throw new IllegalArgumentException("drones must be at least 1, got " + drones);
+        }
+        if (window.isNegative() || window.isZero()) {
+            throw new IllegalArgumentException("the window must be positive, got " + window);
+        }
+        this.drones = drones;
+        this.speedup = speedup;
+        this.window = window;
+        this.listener = listener;
+    }
+
+    public Result run() throws IOException {
+        long rssBaseline = ProcessSample.currentRssBytes();
+        SimClock clock = new ScaledClock(speedup);
+        MavControllerConfig mavConfig = MavControllerConfig.defaults();
+        ProtocolConfig protocol = ProtocolConfig.defaults();
+        ExperimentConfig config = ExperimentConfig.defaults(drones, speedup, 1, 1).withRecordTracks(false);
+        try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
+             EmulatedBackend backend = new EmulatedBackend(clock,
+                     EmulatorOptions.arduCopter357().withGpsWarmup(GPS_WARMUP));
+             MavController controller = new MavController(clock, mavConfig)) {
+            controller.start();
+            Meter meter = new Meter(clock, scheduler, controller, backend.host());
+            Experiment experiment = new Experiment(scenario(drones, window), config, clock, scheduler, backend,
+                    controller, new NoAvoidance(), CollisionCheck.of(protocol), protocol.collisionCheckPeriod(),
+                    Experiment.CollisionPolicy.RECORD, meter);
+            RunResult run = experiment.run();
+            return meter.result(run, rssBaseline, mavConfig.streamRateHz());
+        }
+    }
+
+    /** N drones on a line east of {@link #ORIGIN}, each flying north and back; speeds 5, 6 .. 10, 5, 6 .. m/s. */
+    static Scenario scenario(int drones, Duration window) {
+        Utm utm = Utm.containing(ORIGIN);
+        UtmPoint origin = utm.toUtm(ORIGIN);
+        List<Mission> missions = new ArrayList<>();
+        List<Double> speeds = new ArrayList<>();
+        for (int id = 1; id <= drones; id++) {
+            double speed = 5 + (id - 1) % 6;
+            // out and back, each leg from rest to rest: 2 (L / v + v / a) seconds
+            double legM = Math.max(MIN_LEG_M, speed * ((window.toMillis() / 1e3 + TAIL_S) / 2 - speed / ACCEL_MPS2));
+            double east = origin.eastingM() + SPACING_M * (id - 1);
+            GeoPoint start = at(utm, origin, east, origin.northingM());
+            GeoPoint far = at(utm, origin, east, origin.northingM() + legM);
+            missions.add(new Mission("drone " + id, Path.of("generated"),
+                    List.of(MissionItem.waypoint(start), MissionItem.waypoint(far), MissionItem.waypoint(start))));
+            speeds.add(speed);
+        }
+        return new Scenario("bench-flight", Path.of("generated"), missions, speeds);
+    }
+
+    private static GeoPoint at(Utm utm, UtmPoint origin, double eastingM, double northingM) {
+        GeoPoint p = utm.toGeo(new UtmPoint(eastingM, northingM, 0, origin.zone(), origin.south()));
+        return new GeoPoint(p.latDeg(), p.lonDeg(), ALTITUDE_M);
+    }
+
+    /** The figures at one instant. */
+    private record Sample(ProcessSample process, long simNanos, long positions, MavStats mav,
+                          EmulatorHost.LoopStats loop) {
+    }
+
+    /** Counts position reports per drone: each GLOBAL_POSITION_INT stamps the state with a new time. */
+    private static final class PositionCounter implements DroneListener {
+        private final LongAdder total;
+        private long lastPositionNanos = -1;
+
+        PositionCounter(LongAdder total) {
+            this.total = total;
+        }
+
+        @Override
+        public void onState(DroneState s) {
+            if (s.hasPosition() && s.positionNanos() != lastPositionNanos) {
+                lastPositionNanos = s.positionNanos();
+                total.increment();
+            }
+        }
+    }
+
+    /**
+     * Watches the experiment's phases: counts positions from READY_TO_FLY, samples at the start of the test and
+     * {@code window} later (or when the test ends, if sooner).
+     */
+    private final class Meter implements ExperimentListener {
+        private final SimClock clock;
+        private final SimScheduler scheduler;
+        private final MavController controller;
+        private final EmulatorHost host;
+        private final LongAdder positions = new LongAdder();
+        private final AtomicReference<Sample> start = new AtomicReference<>();
+        private final AtomicReference<Sample> end = new AtomicReference<>();
+
+        Meter(SimClock clock, SimScheduler scheduler, MavController controller, EmulatorHost host) {
+            this.clock = clock;
+            this.scheduler = scheduler;
+            this.controller = controller;
+            this.host = host;
+        }
+
+        @Override
+        public void phase(Phase phase, double simS) {
+            listener.phase(phase, simS);
+            switch (phase) {
+                case READY_TO_FLY -> controller.drones().forEach(d -> d.addListener(new PositionCounter(positions)));
+                case TEST_IN_PROGRESS -> {
+                    start.set(sample());
+                    scheduler.after(window, this::finish);
+                }
+                case TEST_FINISHED, SHUTTING_DOWN -> finish();
+                default -> {
+                }
+            }
+        }
+
+        @Override
+        public void waypointReached(int droneId, int seq, double simS) {
+            listener.waypointReached(droneId, seq, simS);
+        }
+
+        @Override
+        public void event(String text, double simS) {
+            listener.event(text, simS);
+        }
+
+        private void finish() {
+            if (start.get() != null) {
+                end.compareAndSet(null, sample());
+            }
+        }
+
+        private Sample sample() {
+            return new Sample(ProcessSample.now(), clock.nanos(), positions.sum(), controller.stats(),
+                    host.loopStats());
+        }
+
+        Result result(RunResult run, long rssBaseline, int streamRateHz) {
+            Sample a = start.get();
+            Sample b = end.get();
+            if (a == null || b == null) {
+                return new Result(drones, speedup, run.outcome(), run.abortReason(), 0, 0, Double.NaN, Double.NaN,
+                        Double.NaN, Double.NaN, rssBaseline, ProcessSample.currentRssBytes(), Double.NaN, 0);
+            }
+            double simS = (b.simNanos - a.simNanos) / 1e9;
+            double wallS = (b.process.wallNanos() - a.process.wallNanos()) / 1e9;
+            double ratio = (b.positions - a.positions) / (drones * simS * streamRateHz);
+            double emulatorRatio = (b.loop.advancedSimNanos() - a.loop.advancedSimNanos()) / 1e9 / simS;
+            double busy = 100.0 * (b.loop.busyWallNanos() - a.loop.busyWallNanos()) / 1e9 / wallS;
+            return new Result(drones, speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
+                    busy, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),
+                    (b.mav.received() - a.mav.received()) / wallS, b.mav.dropped() - a.mav.dropped());
+        }
+    }
+}
