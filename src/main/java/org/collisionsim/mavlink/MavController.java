@@ -33,6 +33,11 @@ public final class MavController implements AutoCloseable {
     private static final long SELECT_WALL_MS = 10;
     private static final long CONNECT_RETRY_WALL_NANOS = 200_000_000L;
     private static final int MAX_PENDING_TCP_BYTES = 1 << 20;
+    /**
+     * Hundreds of vehicles send their telemetry in bursts into the one UDP socket; Linux's default buffer (about
+     * 280 datagrams) overflows silently. The kernel caps this at net.core.rmem_max.
+     */
+    private static final int UDP_RECEIVE_BUFFER_BYTES = 8 << 20;
 
     private final SimClock clock;
     private final MavControllerConfig config;
@@ -61,6 +66,7 @@ public final class MavController implements AutoCloseable {
         selector = Selector.open();
         udp = DatagramChannel.open();
         udp.configureBlocking(false);
+        udp.setOption(StandardSocketOptions.SO_RCVBUF, UDP_RECEIVE_BUFFER_BYTES);
         udp.bind(config.udpBind());
         udp.register(selector, SelectionKey.OP_READ);
         running = true;
