@@ -26,9 +26,9 @@ final class MavCodec {
     private final FrameSplitter splitter = new FrameSplitter();
     private final FrameInput input = new FrameInput();
     private final ByteArrayOutputStream output = new ByteArrayOutputStream(300);
-    private final MavlinkConnection connection = MavlinkConnection.builder(input, output)
+    private final MavlinkConnection connection = CachedPayloadCodec.install(MavlinkConnection.builder(input, output)
             .defaultDialect(new ArdupilotmegaDialect())
-            .build();
+            .build());
     // written by the I/O thread only, read by anyone for statistics
     private volatile long received;
     private volatile long dropped;

@@ -10,6 +10,7 @@ import java.io.UncheckedIOException;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.collisionsim.mavlink.CachedPayloadCodec;
 
 /**
  * MAVLink framing for one link, over dronefleet's stream API. dronefleet's reader throws EOFException when its
@@ -27,7 +28,7 @@ final class MavlinkFrameCodec {
 
     private final FrameInput input = new FrameInput();
     private final ByteArrayOutputStream output = new ByteArrayOutputStream(300);
-    private final MavlinkConnection connection = MavlinkConnection.create(input, output);
+    private final MavlinkConnection connection = CachedPayloadCodec.install(MavlinkConnection.create(input, output));
     private byte[] pending = new byte[300];
     private int pendingLength;
     private long badFrames;
