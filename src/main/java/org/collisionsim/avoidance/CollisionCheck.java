@@ -27,6 +27,9 @@ public final class CollisionCheck {
 
     private final double distanceM;
     private final double altitudeM;
+    /** A prime above any drone id (they are 16-bit on the wire): keys stay unique and spread over the buckets. */
+    private static final long PAIR_KEY_BASE = 1_000_003;
+
     private final Map<Long, Separation> closest = new HashMap<>();
 
     public CollisionCheck(double collisionDistanceM, double collisionAltitudeM) {
@@ -55,7 +58,8 @@ public final class CollisionCheck {
                     out.add(new Collision(a, b, h, dz, nowNanos));
                 }
                 double d3 = Math.sqrt(h * h + dz * dz);
-                long key = ((long) a << 32) | (b & 0xffffffffL);
+                // not a << 32 | b: Long hashes that to a ^ b, and hundreds of drones overfill a few buckets
+                long key = (long) a * PAIR_KEY_BASE + b;
                 Separation before = closest.get(key);
                 if (before == null || d3 < before.distance3dM()) {
                     closest.put(key, new Separation(a, b, d3, nowNanos));
