@@ -22,6 +22,8 @@ import java.util.Arrays;
 import java.util.Collections;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * dronefleet's reflection payload (de)serializer, byte for byte, with the reflection done once per message class:
@@ -41,6 +43,16 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
         @Override
         protected Layout computeValue(Class<?> type) {
             return Layout.of(type);
+        }
+    };
+
+    private static final int MAX_ENUM_VALUES_KEPT = 1024;
+
+    /** Decoded enum values (immutable) by enum class and number. */
+    private static final ClassValue<Map<Integer, EnumValue<?>>> ENUM_VALUES = new ClassValue<>() {
+        @Override
+        protected Map<Integer, EnumValue<?>> computeValue(Class<?> type) {
+            return new ConcurrentHashMap<>();
         }
     };
 
@@ -72,8 +84,12 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
         f.set(c, value);
     }
 
-    /** One field: the getter of the message, the setter of its builder, and its place on the wire. */
-    private record Slot(Method getter, Method setter, Type setterType, MavlinkFieldInfo info, int offset, int length) {
+    /**
+     * One field: the getter of the message, the setter of its builder, its place on the wire, and the annotation's
+     * values (calls on an annotation go through a proxy and a map lookup).
+     */
+    private record Slot(Method getter, Method setter, Type setterType, int offset, int length, int unitSize,
+                        boolean signed, Class<?> enumType) {
     }
 
     private record Layout(int length, Method builderFactory, Method build, Slot[] getters, Slot[] setters) {
@@ -110,7 +126,8 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
                 int length = info.unitSize() * Math.max(info.arraySize(), 1);
                 Type[] params = m.getGenericParameterTypes();
                 Type setterType = setters && params.length == 1 ? params[0] : null;
-                slots[i] = new Slot(setters ? null : m, setters ? m : null, setterType, info, offset, length);
+                slots[i] = new Slot(setters ? null : m, setters ? m : null, setterType, offset, length,
+                        info.unitSize(), info.signed(), info.enumType());
                 offset += length;
             }
             return slots;
@@ -134,7 +151,7 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
                 throw new IllegalStateException(e);
             }
             if (value != null) {
-                write(value, payload, s.offset, s.offset + s.length, s.info.unitSize());
+                write(value, payload, s.offset, s.offset + s.length, s.unitSize);
             }
         }
         return payload;
@@ -210,7 +227,7 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
                 if (s.setterType == null) {
                     throw new IllegalStateException("builder method " + s.setter + " takes no single value");
                 }
-                s.setter.invoke(builder, value(s.setterType, field, 0, field.length, s.info));
+                s.setter.invoke(builder, value(s.setterType, field, 0, field.length, s));
             }
             return (T) layout.build.invoke(builder);
         } catch (IllegalAccessException | InvocationTargetException e) {
@@ -218,13 +235,13 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
         }
     }
 
-    private static Object value(Type type, byte[] d, int from, int to, MavlinkFieldInfo info) {
+    private static Object value(Type type, byte[] d, int from, int to, Slot info) {
         if (type instanceof Class<?> c) {
             if (c == int.class || c == Integer.class) {
-                return (int) integer(d, from, to, info.signed());
+                return (int) integer(d, from, to, info.signed);
             }
             if (c == long.class || c == Long.class) {
-                return integer(d, from, to, info.signed());
+                return integer(d, from, to, info.signed);
             }
             if (c == float.class || c == Float.class) {
                 return ByteBuffer.wrap(d).order(ByteOrder.LITTLE_ENDIAN).getFloat(from);
@@ -253,10 +270,10 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
         }
         if (type instanceof ParameterizedType p && p.getRawType() instanceof Class<?> raw) {
             if (raw == EnumValue.class) {
-                return EnumValue.create(enumType(info), (int) integer(d, from, to, info.signed()));
+                return enumValue(info.enumType, (int) integer(d, from, to, info.signed));
             }
             if (raw == List.class && p.getActualTypeArguments()[0] instanceof Class<?> item) {
-                int unit = info.unitSize();
+                int unit = info.unitSize;
                 List<Object> list = new ArrayList<>(d.length / unit);
                 for (int i = 0; i < d.length; i += unit) {
                     list.add(value(item, d, i, i + unit, info));
@@ -267,9 +284,21 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
         return null;
     }
 
+    /**
+     * dronefleet looks the entry up among the enum's fields on every call; values are few (modes, states, flags
+     * combinations), so they are kept, up to a bound against a peer sending arbitrary numbers.
+     */
     @SuppressWarnings({"unchecked", "rawtypes"})
-    private static Class<Enum> enumType(MavlinkFieldInfo info) {
-        return (Class<Enum>) info.enumType();
+    private static EnumValue<?> enumValue(Class<?> type, int value) {
+        Map<Integer, EnumValue<?>> known = ENUM_VALUES.get(type);
+        EnumValue<?> e = known.get(value);
+        if (e == null) {
+            e = EnumValue.create((Class<Enum>) type, value);
+            if (known.size() < MAX_ENUM_VALUES_KEPT) {
+                known.put(value, e);
+            }
+        }
+        return e;
     }
 
     private static long integer(byte[] d, int from, int to, boolean signed) {
