@@ -150,12 +150,13 @@ final class BenchCommand implements Runnable {
             if (n > Short.MAX_VALUE) {
                 throw new InputException("--drones: at most " + Short.MAX_VALUE + ", got " + n);
             }
+            Duration wall = seconds("--duration", durationS);
             BrokerBenchmark bench = new BrokerBenchmark(n, positive("--area", areaM), LinkModels.parse(link),
                     ProtocolConfig.defaults(), 1);
             out.printf(Locale.ROOT, "bench broker: %d drones over %.0f m, link %s, %s s%n", n, areaM, link,
                     durationS);
             out.flush();
-            BrokerBenchmark.Result r = bench.run(seconds("--duration", durationS));
+            BrokerBenchmark.Result r = bench.run(wall);
             line(out, "drones", "%d", r.drones());
             line(out, "wall", "%.1f s", r.wall().toNanos() / 1e9);
             line(out, "beacons sent / handled", "%d / %d", r.beaconsSent(), r.beaconsHandled());

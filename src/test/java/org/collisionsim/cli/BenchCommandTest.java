@@ -1,0 +1,63 @@
+package org.collisionsim.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.util.Locale;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.junit.jupiter.api.Test;
+import picocli.CommandLine;
+
+/** Short benchmark runs: the figures are printed and add up. No timing is asserted. */
+class BenchCommandTest {
+
+    private static String run(String... args) {
+        StringWriter text = new StringWriter();
+        int code = new CommandLine(new Main()).setOut(new PrintWriter(text, true)).execute(args);
+        assertThat(code).as(text.toString()).isZero();
+        return text.toString();
+    }
+
+    /** The first number after a label, e.g. "real-time ratio:   0.998 (...)". */
+    private static double figure(String output, String label) {
+        Matcher m = Pattern.compile(Pattern.quote(label) + ":\\s+([-0-9.]+)").matcher(output);
+        assertThat(m.find()).as(label + " in\n" + output).isTrue();
+        return Double.parseDouble(m.group(1));
+    }
+
+    @Test
+    void flightPrintsSaneFigures() {
+        String out = run("bench", "flight", "--drones", "3", "--speedup", "10", "--duration", "5");
+        assertThat(out).contains("outcome:                   completed");
+        assertThat(figure(out, "drones")).isEqualTo(3);
+        assertThat(figure(out, "window")).isBetween(4.9, 6.0);
+        // ten position reports per drone per simulated second, give or take the burst at each window edge
+        assertThat(figure(out, "real-time ratio")).isBetween(0.8, 1.2);
+        assertThat(figure(out, "emulator time ratio")).isBetween(0.8, 1.2);
+        assertThat(figure(out, "CPU per drone")).isPositive();
+        assertThat(figure(out, "resident MB per drone")).isPositive();
+        // 3 drones x (five 10 Hz streams, one of them two messages, plus a heartbeat) x 10 simulated s per wall s
+        assertThat(figure(out, "telemetry received")).isBetween(3 * 61 * 10 * 0.5, 3 * 61 * 10 * 1.5);
+        assertThat(figure(out, "controller frames dropped")).isZero();
+    }
+
+    @Test
+    void brokerPrintsSaneFigures() {
+        String out = run("bench", "broker", "--drones", "20", "--duration", "2", "--link", "unrestricted");
+        assertThat(figure(out, "drones")).isEqualTo(20);
+        double beacons = figure(out, "beacons per second");
+        // 20 drones at 5 beacons/s, less the first slices; every other known drone is one decision
+        assertThat(beacons).isBetween(50.0, 110.0);
+        assertThat(figure(out, "decisions per second")).isGreaterThan(beacons * 10).isLessThanOrEqualTo(beacons * 19);
+        assertThat(out.toLowerCase(Locale.ROOT)).contains("broker thread");
+    }
+
+    @Test
+    void badNumbersAreInputErrors() {
+        assertThat(Main.execute("bench", "flight", "--drones", "0")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(Main.execute("bench", "flight", "--drones", "2", "--speedup", "-1")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(Main.execute("bench", "broker", "--drones", "5", "--duration", "0")).isEqualTo(Main.EXIT_BAD_INPUT);
+    }
+}
