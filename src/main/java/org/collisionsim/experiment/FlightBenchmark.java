@@ -102,7 +102,7 @@ public final class FlightBenchmark {
         SimClock clock = new ScaledClock(speedup);
         MavControllerConfig mavConfig = MavControllerConfig.defaults();
         ProtocolConfig protocol = ProtocolConfig.defaults();
-        ExperimentConfig config = ExperimentConfig.defaults(drones, speedup, 1, 1).withRecordTracks(false);
+        ExperimentConfig config = ExperimentConfig.defaults(drones, speedup, ALTITUDE_M, 1).withRecordTracks(false);
         try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
              EmulatedBackend backend = new EmulatedBackend(clock,
                      EmulatorOptions.arduCopter357().withGpsWarmup(GPS_WARMUP));
