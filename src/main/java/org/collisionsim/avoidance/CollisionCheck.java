@@ -27,6 +27,9 @@ public final class CollisionCheck {
 
     private final double distanceM;
     private final double altitudeM;
+    /** A prime above any drone id (they are 16-bit on the wire): keys stay unique and spread over the buckets. */
+    private static final long PAIR_KEY_BASE = 1_000_003;
+
     private final Map<Long, Separation> closest = new HashMap<>();
     /** Each drone's position at the previous check. */
     private final Map<Integer, UtmPoint> previous = new HashMap<>();
@@ -65,7 +68,8 @@ public final class CollisionCheck {
                 }
                 Approach closest3d = closest(a0, a1, b0, b1, true);
                 double d3 = Math.hypot(closest3d.horizontalM(), closest3d.dzM());
-                long key = ((long) a << 32) | (b & 0xffffffffL);
+                // not a << 32 | b: Long hashes that to a ^ b, and hundreds of drones overfill a few buckets
+                long key = (long) a * PAIR_KEY_BASE + b;
                 Separation before = closest.get(key);
                 if (before == null || d3 < before.distance3dM()) {
                     closest.put(key, new Separation(a, b, d3, nowNanos));

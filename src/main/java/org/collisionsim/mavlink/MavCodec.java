@@ -36,7 +36,8 @@ public final class MavCodec {
     private final FrameInput input = new FrameInput();
     private final ByteArrayOutputStream output = new ByteArrayOutputStream(FrameSplitter.MAX_FRAME_LENGTH);
     /** Apart from the reader, so that restarting the reader keeps the link's sequence. */
-    private final MavlinkConnection writer = MavlinkConnection.create(InputStream.nullInputStream(), output);
+    private final MavlinkConnection writer =
+            CachedPayloadCodec.install(MavlinkConnection.create(InputStream.nullInputStream(), output));
     private MavlinkConnection reader = newReader();
     /** What the frames of the current {@link #decode} call gave; allocated only when there is one. */
     private List<MavlinkMessage<?>> decoded = List.of();
@@ -129,9 +130,9 @@ public final class MavCodec {
     }
 
     private MavlinkConnection newReader() {
-        return MavlinkConnection.builder(input, OutputStream.nullOutputStream())
+        return CachedPayloadCodec.install(MavlinkConnection.builder(input, OutputStream.nullOutputStream())
                 .defaultDialect(new ArdupilotmegaDialect())
-                .build();
+                .build());
     }
 
     /** The bytes of the frame being decoded; end of input once they are read. */
