@@ -175,7 +175,10 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
 
     @Override
     public void resume() {
-        report("resume", drone.releaseControl().thenCompose(r -> drone.setMode(CopterMode.AUTO)));
+        // AUTO first: released in LOITER, even for a moment, the drone would sink (no throttle); if AUTO is
+        // refused it keeps hovering under control, and the experiment's stall check ends the run.
+        report("resume", drone.setMode(CopterMode.AUTO)
+                .thenCompose(r -> r.ok() ? drone.releaseControl() : CompletableFuture.completedFuture(r)));
     }
 
     @Override

@@ -43,6 +43,8 @@ final class DroneRun implements DroneListener {
     private volatile int waypointsReached;
     private volatile long progressNanos;
     private volatile long landedNanos = -1;
+    /** The drone flew its mission to the appended LAND (MISSION_CURRENT reached it). */
+    private volatile boolean reachedLand;
     private GeoPoint progressPoint;
 
     DroneRun(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
@@ -85,6 +87,9 @@ final class DroneRun implements DroneListener {
                 }
             }
         }
+        if (testRunning && s.currentWaypoint() > lastMissionSeq) {
+            reachedLand = true;
+        }
         if (testRunning && !s.armed() && landedNanos < 0) {
             landedNanos = now;
             listener.event("drone " + id + " landed and disarmed", now / 1e9);
@@ -109,6 +114,11 @@ final class DroneRun implements DroneListener {
         if (severity <= 4) {
             listener.event("drone " + id + ": " + text, clock.seconds());
         }
+    }
+
+    /** Whether the drone got to the end of its mission (it reached its last waypoint or the LAND after it). */
+    boolean finishedMission() {
+        return reachedLand || waypointsReached >= lastMissionSeq;
     }
 
     int waypointsReached() {

@@ -233,6 +233,10 @@ public final class Experiment {
                 throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
             }
             for (DroneRun r : runs) {
+                if (r.landed() && !r.finishedMission() && !avoidance.emergencyLanded(r.id)) {
+                    throw new RunAbort("drone " + r.id + " landed after waypoint " + r.waypointsReached() + " of "
+                            + r.lastMissionSeq + ", before the end of its mission");
+                }
                 if (avoidance.isHolding(r.id)) {
                     r.progressed(now);
                 } else if (!r.landed() && now - r.progressNanos() > config.stallTimeout().toNanos()) {

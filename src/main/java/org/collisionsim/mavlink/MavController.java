@@ -308,6 +308,8 @@ public final class MavController implements AutoCloseable {
         private SocketChannel channel;
         private SelectionKey key;
         private long nextAttemptWallNanos = Long.MAX_VALUE;
+        /** Between connect() and the end of the handshake: a failure then is "not listening yet", not a lost link. */
+        private boolean connecting;
 
         TcpPeer(InetSocketAddress address, long connectDeadlineWallNanos) {
             this.address = address;
@@ -321,6 +323,7 @@ public final class MavController implements AutoCloseable {
                 channel.configureBlocking(false);
                 channel.setOption(StandardSocketOptions.TCP_NODELAY, true);
                 boolean connected = channel.connect(address);
+                connecting = !connected;
                 key = channel.register(selector, connected ? SelectionKey.OP_READ : SelectionKey.OP_CONNECT, this);
                 if (connected) {
                     flush();
@@ -351,6 +354,7 @@ public final class MavController implements AutoCloseable {
             try {
                 if (k.isConnectable()) {
                     channel.finishConnect();
+                    connecting = false;
                     k.interestOps(SelectionKey.OP_READ);
                     flush();
                     return;
@@ -371,7 +375,9 @@ public final class MavController implements AutoCloseable {
                     flush();
                 }
             } catch (IOException e) {
-                if (k.isValid() && (k.interestOps() & SelectionKey.OP_CONNECT) != 0) {
+                if (connecting) {
+                    // the key may already be cancelled here, so its interest set cannot tell
+                    connecting = false;
                     connectFailed(e);
                 } else {
                     warn(e.toString());

@@ -112,12 +112,15 @@ class MavControllerTest {
 
     @Test
     void connectsOverTcpToAVehicleThatListensLateAndSpeaksTheNewMissionProtocol() throws Exception {
+        // A port free now, on an address no other test binds (a test binding 127.0.0.1:0 in parallel could be
+        // given the same port number, but on another address).
+        InetAddress lateHost = InetAddress.getByName("127.0.0.3");
         int port;
-        try (ServerSocket probe = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+        try (ServerSocket probe = new ServerSocket(0, 1, lateHost)) {
             port = probe.getLocalPort();
         }
         controller.start();
-        Drone drone = controller.attach(1, new MavEndpoint.Tcp(new InetSocketAddress("127.0.0.1", port)));
+        Drone drone = controller.attach(1, new MavEndpoint.Tcp(new InetSocketAddress(lateHost, port)));
         ScriptedPeer peer = peer();
         peer.v2 = true;
         peer.requestInt = true;
@@ -125,7 +128,7 @@ class MavControllerTest {
         peer.ignoreCounts = 1;
         peer.loseItemOnce.add(1);
         peer.loseItemOnce.add(3);
-        peer.startTcp(port); // after the controller began trying
+        peer.startTcp(new InetSocketAddress(lateHost, port)); // after the controller began trying
 
         await("online", drone::online);
         assertThat(result(drone.uploadMission(MISSION))).isEqualTo(CommandResult.OK);
@@ -181,7 +184,7 @@ class MavControllerTest {
 
     @Test
     void detachClosesTheConnectionFromThisSideAndFailsPendingOrders() throws Exception {
-        // 127.0.0.2: the late-listening test above probes a free port on 127.0.0.1, which this one must not take
+        // 127.0.0.2: apart from the late-listening test's address and from the other tests' 127.0.0.1
         InetAddress loopback2 = InetAddress.getByName("127.0.0.2");
         try (ServerSocket vehicle = new ServerSocket(0, 1, loopback2)) {
             controller.start();

@@ -104,7 +104,11 @@ final class ScriptedPeer implements AutoCloseable {
 
     /** TCP: listens on the given port (0: any) like SITL's 5760 + 10·n. */
     InetSocketAddress startTcp(int port) throws IOException {
-        server = new ServerSocket(port, 1, InetAddress.getLoopbackAddress());
+        return startTcp(new InetSocketAddress(InetAddress.getLoopbackAddress(), port));
+    }
+
+    InetSocketAddress startTcp(InetSocketAddress address) throws IOException {
+        server = new ServerSocket(address.getPort(), 1, address.getAddress());
         spawn("peer-tcp", this::serveTcp);
         return (InetSocketAddress) server.getLocalSocketAddress();
     }
