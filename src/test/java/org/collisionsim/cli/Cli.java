@@ -15,7 +15,7 @@ final class Cli {
     /** As in the experiment tests: whole flights run one at a time. */
     static final String ONE_FLIGHT_AT_A_TIME = "collisionsim-emulated-flights";
     /** As in the experiment tests: fast, yet safe from the simulated-time timeouts on a loaded machine. */
-    static final String SPEEDUP = "20";
+    static final String SPEEDUP = "15";
 
     /** One command line's exit code and its standard error. */
     record Result(int exit, String err) {

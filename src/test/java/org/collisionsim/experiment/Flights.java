@@ -19,11 +19,12 @@ final class Flights {
 
     static final Path THESIS = Path.of("missions", "thesis");
     /**
-     * Fast enough for the suite. The controller's and the emulator's timeouts are simulated time, so a thread
-     * starved for T of wall time loses speedup·T: at 30 on a loaded 2-core machine (load 8) setups and take-offs
-     * timed out; at 20, one flight at a time, they do not.
+     * Fast enough for the suite. The emulator's physics and the protocol's timers are simulated time, so a thread
+     * starved for T of wall time loses speedup·T of reactions: at 30 on a loaded 2-core machine (load 8) setups
+     * and take-offs timed out; at 20 a flight beside two other simulators once passed closer than planned; 15,
+     * one flight at a time, leaves a margin.
      */
-    static final double SPEEDUP = 20;
+    static final double SPEEDUP = 15;
     /** Whole flights run one at a time (with the CLI's): each keeps a core busy at this speed-up. */
     static final String ONE_FLIGHT_AT_A_TIME = "collisionsim-emulated-flights";
     static final long SEED = 7;
