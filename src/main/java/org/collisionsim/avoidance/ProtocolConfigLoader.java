@@ -1,11 +1,9 @@
 package org.collisionsim.avoidance;
 
 import org.collisionsim.mission.InputException;
+import org.collisionsim.mission.InputFiles;
 
-import java.io.IOException;
 import java.net.InetSocketAddress;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.HashMap;
@@ -65,12 +63,7 @@ public final class ProtocolConfigLoader {
     }
 
     public static ProtocolConfig load(Path file) throws InputException {
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            throw new InputException(file, "cannot read protocol configuration: " + e.getMessage());
-        }
+        List<String> lines = InputFiles.readLines(file);
         Map<String, Object> values = new HashMap<>();
         Map<String, Integer> seenAt = new HashMap<>();
         for (int i = 0; i < lines.size(); i++) {

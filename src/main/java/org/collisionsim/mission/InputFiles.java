@@ -7,12 +7,12 @@ import java.nio.file.Path;
 import java.util.List;
 
 /** Checks shared by the input readers, each failing with an {@link InputException} naming file and line. */
-final class InputFiles {
+public final class InputFiles {
 
     private InputFiles() {
     }
 
-    static void requireFile(Path file) throws InputException {
+    public static void requireFile(Path file) throws InputException {
         if (!Files.exists(file)) {
             throw new InputException(file, "file not found");
         }
@@ -24,7 +24,8 @@ final class InputFiles {
         }
     }
 
-    static List<String> readLines(Path file) throws InputException {
+    /** The lines of a text file (UTF-8); a missing or unreadable file is one line naming it. */
+    public static List<String> readLines(Path file) throws InputException {
         requireFile(file);
         try {
             return Files.readAllLines(file, StandardCharsets.UTF_8);

@@ -100,7 +100,7 @@ class ProtocolConfigLoaderTest {
         Path file = dir.resolve("absent.properties");
         assertThatThrownBy(() -> ProtocolConfigLoader.load(file))
                 .isInstanceOf(InputException.class)
-                .hasMessageStartingWith(file + ": cannot read protocol configuration");
+                .hasMessage(file + ": file not found");
     }
 
     private Path write(String text) throws IOException {

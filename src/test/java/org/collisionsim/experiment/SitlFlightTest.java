@@ -2,7 +2,6 @@ package org.collisionsim.experiment;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
@@ -12,8 +11,7 @@ import org.collisionsim.mission.Scenario;
 import org.collisionsim.mission.ScenarioLoader;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
-import org.collisionsim.vehicle.sitl.SitlBinary;
-import org.junit.jupiter.api.Assumptions;
+import org.collisionsim.vehicle.sitl.RealSitl;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -42,10 +40,7 @@ class SitlFlightTest {
 
     @BeforeEach
     void needsSitl() {
-        String bin = System.getenv(SitlBinary.ENV);
-        Assumptions.assumeTrue(bin != null && Files.isExecutable(Path.of(bin)),
-                "set ARDUCOPTER_BIN to an ArduCopter SITL binary to run this test");
-        binary = Path.of(bin);
+        binary = RealSitl.binaryOrSkip();
     }
 
     @Test

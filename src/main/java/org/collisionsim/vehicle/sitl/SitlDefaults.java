@@ -1,12 +1,10 @@
 package org.collisionsim.vehicle.sitl;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.regex.Pattern;
 import org.collisionsim.mission.InputException;
+import org.collisionsim.mission.InputFiles;
 
 /**
  * A SITL parameter defaults file, checked up front: ArduCopter 3.5 does not report a bad line, it stops
@@ -28,12 +26,7 @@ public final class SitlDefaults {
     }
 
     public static SitlDefaults load(Path file) throws InputException {
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            throw new InputException(file, "cannot read the SITL defaults file: " + e.getMessage());
-        }
+        List<String> lines = InputFiles.readLines(file);
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i);
             if (line.length() > MAX_LINE_CHARS) {

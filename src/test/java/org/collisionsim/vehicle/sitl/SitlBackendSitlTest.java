@@ -12,7 +12,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import org.collisionsim.geo.GeoPoint;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -30,10 +29,7 @@ class SitlBackendSitlTest {
 
     @BeforeEach
     void needsSitl() {
-        String bin = System.getenv(SitlBinary.ENV);
-        Assumptions.assumeTrue(bin != null && Files.isExecutable(Path.of(bin)),
-                "set ARDUCOPTER_BIN to an ArduCopter SITL binary to run this test");
-        binary = Path.of(bin);
+        binary = RealSitl.binaryOrSkip();
     }
 
     @Test

@@ -76,6 +76,6 @@ class SitlInputTest {
         assertThatThrownBy(() -> SitlDefaults.load(bad)).isInstanceOf(InputException.class)
                 .hasMessageStartingWith(bad + ":3: expected NAME VALUE");
         assertThatThrownBy(() -> SitlDefaults.load(dir.resolve("missing.parm"))).isInstanceOf(InputException.class)
-                .hasMessageContaining("cannot read");
+                .hasMessage(dir.resolve("missing.parm") + ": file not found");
     }
 }
