@@ -21,8 +21,4 @@ public record RunSpec(Scenario scenario, String backend, ExperimentConfig experi
     public RunSpec withProtocol(boolean on, Experiment.CollisionPolicy policy, Path newOutDir) {
         return new RunSpec(scenario, backend, experiment, sitlBinary, configDir, newOutDir, on, protocol, link, policy);
     }
-
-    public RunSpec withScenario(Scenario s, ExperimentConfig e, Path newOutDir) {
-        return new RunSpec(s, backend, e, sitlBinary, configDir, newOutDir, protocolOn, protocol, link, collisions);
-    }
 }

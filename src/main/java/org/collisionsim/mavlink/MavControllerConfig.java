@@ -34,9 +34,4 @@ public record MavControllerConfig(InetSocketAddress udpBind, Duration commandTim
         return new MavControllerConfig(new InetSocketAddress("127.0.0.1", 0), Duration.ofMillis(1500), 3, 10,
                 Duration.ofSeconds(60));
     }
-
-    public MavControllerConfig withUdpBind(InetSocketAddress bind) {
-        return new MavControllerConfig(bind, commandTimeout, retries, streamRateHz, tcpConnectTimeout, armRetryWindow,
-                linkTimeout);
-    }
 }

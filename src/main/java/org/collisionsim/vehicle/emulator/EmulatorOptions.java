@@ -34,16 +34,4 @@ public record EmulatorOptions(Duration gpsWarmup, boolean supportsDoSetMode, boo
     public EmulatorOptions withGpsWarmup(Duration d) {
         return new EmulatorOptions(d, supportsDoSetMode, requestsMissionInt, systemId);
     }
-
-    public EmulatorOptions withSupportsDoSetMode(boolean b) {
-        return new EmulatorOptions(gpsWarmup, b, requestsMissionInt, systemId);
-    }
-
-    public EmulatorOptions withRequestsMissionInt(boolean b) {
-        return new EmulatorOptions(gpsWarmup, supportsDoSetMode, b, systemId);
-    }
-
-    public EmulatorOptions withSystemId(int id) {
-        return new EmulatorOptions(gpsWarmup, supportsDoSetMode, requestsMissionInt, id);
-    }
 }
