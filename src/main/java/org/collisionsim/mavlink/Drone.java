@@ -92,12 +92,12 @@ public final class Drone {
         return online;
     }
 
-    /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
     /** Whether the drone, once online, has sent nothing for the link timeout: it is lost. */
     public boolean silent() {
         return online() && clock.nanos() - lastPacketNanos > config.linkTimeout().toNanos();
     }
 
+    /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
     public String lastStatusText() {
         return lastStatusText;
     }
