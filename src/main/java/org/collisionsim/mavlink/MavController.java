@@ -14,6 +14,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Queue;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicLong;
@@ -41,7 +42,7 @@ public final class MavController implements AutoCloseable {
     private final MavControllerConfig config;
     private final List<Drone> drones = new CopyOnWriteArrayList<>();
     /** Per attached drone, what {@link #detach} must do on the I/O thread. */
-    private final Map<Drone, Runnable> detachers = new java.util.concurrent.ConcurrentHashMap<>();
+    private final Map<Drone, Runnable> detachers = new ConcurrentHashMap<>();
     private final Queue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final AtomicLong controllerDropped = new AtomicLong();
     private final ByteBuffer readBuffer = ByteBuffer.allocate(65536);
@@ -211,7 +212,7 @@ public final class MavController implements AutoCloseable {
                         p.retryConnectIfDue(now);
                     }
                     for (Drone d : drones) {
-                        guarded(d, d::tick);
+                        tick(d);
                     }
                 }
             } catch (IOException | RuntimeException e) {
@@ -234,9 +235,7 @@ public final class MavController implements AutoCloseable {
                 controllerDropped.incrementAndGet(); // from nobody we know
                 continue;
             }
-            byte[] data = readBuffer.array();
-            int length = readBuffer.position();
-            guarded(drone, () -> drone.receive(data, 0, length));
+            receive(drone, readBuffer.array(), readBuffer.position());
         }
     }
 
@@ -253,12 +252,25 @@ public final class MavController implements AutoCloseable {
         return drone;
     }
 
-    private static void guarded(Drone drone, Runnable work) {
+    // One drone's failure must not stop the loop. No lambda per call: this runs for every datagram.
+    private static void receive(Drone drone, byte[] data, int length) {
         try {
-            work.run();
+            drone.receive(data, 0, length);
         } catch (RuntimeException e) {
-            System.err.println("warning: drone " + drone.id() + ": " + e);
+            failed(drone, e);
         }
+    }
+
+    private static void tick(Drone drone) {
+        try {
+            drone.tick();
+        } catch (RuntimeException e) {
+            failed(drone, e);
+        }
+    }
+
+    private static void failed(Drone drone, RuntimeException e) {
+        System.err.println("warning: drone " + drone.id() + ": " + e);
     }
 
     private static InetSocketAddress normalize(InetSocketAddress a) {
@@ -368,8 +380,7 @@ public final class MavController implements AutoCloseable {
                         drone.linkLost();
                         return;
                     }
-                    byte[] data = readBuffer.array();
-                    guarded(drone, () -> drone.receive(data, 0, n));
+                    receive(drone, readBuffer.array(), n);
                 }
                 if (k.isValid() && k.isWritable()) {
                     flush();
