@@ -57,10 +57,6 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
         this.detector = new CollisionDetector(drone.id(), config, this);
     }
 
-    int id() {
-        return drone.id();
-    }
-
     CollisionDetector detector() {
         return detector;
     }

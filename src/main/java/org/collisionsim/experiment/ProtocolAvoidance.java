@@ -1,8 +1,10 @@
 package org.collisionsim.experiment;
 
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.util.ArrayList;
 import java.util.EnumMap;
+import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -20,9 +22,10 @@ import org.collisionsim.mission.MissionItem;
 import org.collisionsim.report.BeaconStats;
 
 /**
- * The beacon-based collision avoidance protocol of SPEC §8 in a run: the Broker, and per drone a Beaconing and a
- * CollisionDetector. Beaconing starts once every drone has a GPS fix; the detectors act only during the test, so
- * that set-up and take-off are never interrupted.
+ * The beacon-based collision avoidance protocol of SPEC §8 in a run: per drone a Beaconing and a CollisionDetector,
+ * around a Broker it is given. Beaconing starts once every drone has a GPS fix; the detectors act only during the
+ * test, so that set-up and take-off are never interrupted. A run aborted before the protocol started on a drone
+ * reports that drone as never having avoided anything.
  */
 public final class ProtocolAvoidance implements Avoidance {
 
@@ -33,6 +36,8 @@ public final class ProtocolAvoidance implements Avoidance {
     private final Map<Integer, List<MissionItem>> uploads;
     private final ExperimentListener listener;
     private final List<DroneProtocol> drones = new ArrayList<>();
+    /** The same, by drone id: the experiment thread asks about every drone at every wake-up. */
+    private final Map<Integer, DroneProtocol> byId = new HashMap<>();
     private ScheduledFuture<?> stepTask;
     private volatile long testStartNanos;
     private volatile boolean closed;
@@ -73,10 +78,11 @@ public final class ProtocolAvoidance implements Avoidance {
                 DroneProtocol p = new DroneProtocol(d, uploads.get(d.id()), utm, config, scheduler, listener);
                 p.startBeaconing(new BeaconPlanner(d.id(), config, p), config, broker.address());
                 drones.add(p);
+                byId.put(d.id(), p);
             }
         } catch (IOException e) {
             close();
-            throw new java.io.UncheckedIOException(e);
+            throw new UncheckedIOException(e);
         }
     }
 
@@ -95,14 +101,19 @@ public final class ProtocolAvoidance implements Avoidance {
         }
     }
 
-    private DroneProtocol drone(int id) {
-        return drones.stream().filter(p -> p.id() == id).findFirst()
-                .orElseThrow(() -> new IllegalArgumentException("no drone " + id));
+    /** The protocol's state of a drone: NORMAL also for a drone it never started on. */
+    private ProtocolState state(int droneId) {
+        DroneProtocol p = byId.get(droneId);
+        return p == null ? ProtocolState.NORMAL : p.detector().state();
     }
 
     @Override
     public Map<String, Double> stateTimesS(int droneId, long untilNanos) {
-        EnumMap<ProtocolState, Long> nanos = drone(droneId).detector().stateTimesNanos();
+        DroneProtocol p = byId.get(droneId);
+        if (p == null) {
+            return Map.of();
+        }
+        EnumMap<ProtocolState, Long> nanos = p.detector().stateTimesNanos();
         // The detector counts between its steps; the rest of the flight (before its first step, the final
         // landing, when it takes no orders) is normal flight.
         long stepped = nanos.values().stream().mapToLong(Long::longValue).sum();
@@ -114,18 +125,19 @@ public final class ProtocolAvoidance implements Avoidance {
 
     @Override
     public int risksSolved(int droneId) {
-        return drone(droneId).detector().eventCount();
+        DroneProtocol p = byId.get(droneId);
+        return p == null ? 0 : p.detector().eventCount();
     }
 
     @Override
     public boolean isHolding(int droneId) {
-        ProtocolState s = drone(droneId).detector().state();
+        ProtocolState s = state(droneId);
         return s != ProtocolState.NORMAL && s != ProtocolState.EMERGENCY_LAND;
     }
 
     @Override
     public boolean emergencyLanded(int droneId) {
-        return drone(droneId).detector().state() == ProtocolState.EMERGENCY_LAND;
+        return state(droneId) == ProtocolState.EMERGENCY_LAND;
     }
 
     @Override
