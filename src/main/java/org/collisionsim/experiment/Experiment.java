@@ -93,8 +93,16 @@ public final class Experiment {
         return phase;
     }
 
-    /** Runs the whole lifecycle; never leaves a vehicle running. */
+    /** Runs the whole lifecycle; never leaves a vehicle running, even when the run itself fails. */
     public RunResult run() {
+        try {
+            return lifecycle();
+        } finally {
+            shutDown();
+        }
+    }
+
+    private RunResult lifecycle() {
         String abortReason = null;
         ScheduledFuture<?> collisionTask = null;
         try {
@@ -132,9 +140,7 @@ public final class Experiment {
             reportSlowVehicles();
             enter(Phase.SHUTTING_DOWN);
         }
-        RunResult result = result(abortReason);
-        shutDown();
-        return result;
+        return result(abortReason);
     }
 
     private void startAvoidance() throws RunAbort {
@@ -158,6 +164,9 @@ public final class Experiment {
             } catch (IOException e) {
                 v.close();
                 throw new RunAbort("drone " + id + " did not start: " + e.getMessage());
+            } catch (RuntimeException e) {
+                v.close(); // not in runs yet: nobody else would
+                throw e;
             }
             Drone d = controller.attach(id, v.endpoint());
             DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
