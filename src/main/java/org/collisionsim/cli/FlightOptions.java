@@ -1,6 +1,9 @@
 package org.collisionsim.cli;
 
 import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+import java.util.Set;
 import org.collisionsim.avoidance.ProtocolConfig;
 import org.collisionsim.avoidance.ProtocolConfigLoader;
 import org.collisionsim.link.LinkModel;
@@ -68,7 +71,7 @@ final class FlightOptions {
     }
 
     void checkBackend() throws InputException {
-        if (!java.util.Set.of("emulated", "sitl").contains(backend)) {
+        if (!Set.of("emulated", "sitl").contains(backend)) {
             throw new InputException("--backend: unknown backend '" + backend + "' (emulated, sitl)");
         }
     }
@@ -83,7 +86,7 @@ final class FlightOptions {
         if (option != null) {
             return option;
         }
-        String stamp = java.time.LocalDateTime.now().format(java.time.format.DateTimeFormatter
+        String stamp = LocalDateTime.now().format(DateTimeFormatter
                 .ofPattern("yyyyMMdd-HHmmss"));
         return Path.of("results", scenario + "-" + stamp);
     }

@@ -2,6 +2,7 @@ package org.collisionsim.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import org.collisionsim.mission.InputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -56,7 +57,7 @@ public final class Main implements Runnable {
                 err.println("collisionsim: " + ex.getMessage());
                 return EXIT_BAD_INPUT;
             }
-            if (ex instanceof IOException || ex instanceof java.io.UncheckedIOException) {
+            if (ex instanceof IOException || ex instanceof UncheckedIOException) {
                 err.println("collisionsim: " + ex.getMessage());
                 return EXIT_FAILURE;
             }

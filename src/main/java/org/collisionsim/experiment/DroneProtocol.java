@@ -1,8 +1,11 @@
 package org.collisionsim.experiment;
 
 import java.io.IOException;
+import java.net.InetSocketAddress;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
@@ -61,7 +64,7 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
         return detector;
     }
 
-    void startBeaconing(BeaconPlanner planner, ProtocolConfig config, java.net.InetSocketAddress broker)
+    void startBeaconing(BeaconPlanner planner, ProtocolConfig config, InetSocketAddress broker)
             throws IOException {
         beaconing = Beaconing.start(planner, scheduler, config, broker);
     }
@@ -86,13 +89,13 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
             return;
         }
         TimedBeacon own = beaconing == null ? null : beaconing.lastSent();
-        Map<Integer, TimedBeacon> neighbours = new java.util.HashMap<>();
+        Map<Integer, TimedBeacon> neighbours = new HashMap<>();
         exchange.receivedFor(drone.id(), nowNanos)
                 .forEach((id, r) -> neighbours.put(id, new TimedBeacon(r.beacon(), r.receivedNanos())));
         List<Transition> fired = detector.step(nowNanos, new DetectorInput(position(s), s.groundSpeedMps(), own,
                 neighbours));
         for (Transition t : fired) {
-            listener.event(String.format(java.util.Locale.ROOT, "drone %d: transition %d %s -> %s (%s)", drone.id(),
+            listener.event(String.format(Locale.ROOT, "drone %d: transition %d %s -> %s (%s)", drone.id(),
                     t.number(), t.from(), t.to(), detector.avoidingId() < 0 ? "done" : "drone "
                             + detector.avoidingId()), nowNanos / 1e9);
         }

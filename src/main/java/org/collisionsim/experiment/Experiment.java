@@ -1,14 +1,21 @@
 package org.collisionsim.experiment;
 
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import java.util.function.Function;
 import java.util.function.Predicate;
 import org.collisionsim.avoidance.CollisionCheck;
@@ -64,7 +71,7 @@ public final class Experiment {
     private final List<DroneRun> runs = new ArrayList<>();
     private final List<CollisionRecord> collisions = new CopyOnWriteArrayList<>();
     /** Pairs already reported: a pair that stays close is one collision, not one per check. */
-    private final java.util.Set<List<Integer>> collided = java.util.concurrent.ConcurrentHashMap.newKeySet();
+    private final Set<List<Integer>> collided = ConcurrentHashMap.newKeySet();
     private volatile Phase phase = Phase.CONFIGURING;
     private volatile long testStartNanos = -1;
 
@@ -146,7 +153,7 @@ public final class Experiment {
     private void startAvoidance() throws RunAbort {
         try {
             avoidance.start(drones());
-        } catch (java.io.UncheckedIOException e) {
+        } catch (UncheckedIOException e) {
             throw new RunAbort("the protocol did not start: " + e.getCause().getMessage());
         }
     }
@@ -205,13 +212,13 @@ public final class Experiment {
         while (true) {
             checkVehiclesAlive();
             try {
-                return f.get(WAKE_MS, java.util.concurrent.TimeUnit.MILLISECONDS);
-            } catch (java.util.concurrent.TimeoutException e) {
+                return f.get(WAKE_MS, TimeUnit.MILLISECONDS);
+            } catch (TimeoutException e) {
                 // still pending: the controller's own timeouts end it
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 throw new RunAbort("interrupted");
-            } catch (java.util.concurrent.ExecutionException e) {
+            } catch (ExecutionException e) {
                 return CommandResult.FAILED;
             }
         }
@@ -277,7 +284,7 @@ public final class Experiment {
                 CollisionRecord record = new CollisionRecord(c.droneA(), c.droneB(), testTimeS(c.atNanos()),
                         Math.hypot(c.horizontalM(), c.altitudeDiffM()));
                 collisions.add(record);
-                event(String.format(java.util.Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)",
+                event(String.format(Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)",
                         record.droneA(), record.droneB(), record.distanceM()));
             }
         }
@@ -323,7 +330,7 @@ public final class Experiment {
         for (DroneRun r : runs) {
             double rate = r.drone.vehicleClockRate();
             if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
-                event(String.format(java.util.Locale.ROOT, "warning: drone %d ran at %.2f of the simulation clock "
+                event(String.format(Locale.ROOT, "warning: drone %d ran at %.2f of the simulation clock "
                         + "(speed-up %.1f asked, about %.1f delivered): its times are overstated; use a lower "
                         + "--speedup", r.id, rate, config.speedup(), rate * config.speedup()));
             }
@@ -384,7 +391,7 @@ public final class Experiment {
         Map<String, String> configuration = new LinkedHashMap<>();
         configuration.put("scenario", scenario.folder().toString());
         configuration.put("backend", backend.name());
-        configuration.put("collisions", collisionPolicy.name().toLowerCase(java.util.Locale.ROOT));
+        configuration.put("collisions", collisionPolicy.name().toLowerCase(Locale.ROOT));
         configuration.putAll(config.describe());
         configuration.putAll(avoidance.describe());
         return new RunResult(scenario.name(), backend.name(), avoidance.name(), config.speedup(), config.seed(),

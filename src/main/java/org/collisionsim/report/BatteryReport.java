@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -22,7 +23,7 @@ public final class BatteryReport {
 
         /** Flight time with avoidance minus without, per drone id. */
         public Map<Integer, Double> deltaS() {
-            Map<Integer, Double> out = new java.util.LinkedHashMap<>();
+            Map<Integer, Double> out = new LinkedHashMap<>();
             for (DroneResult d : withAvoidance.drones()) {
                 withoutAvoidance.drones().stream().filter(o -> o.id() == d.id()).findFirst()
                         .ifPresent(o -> out.put(d.id(), d.flightTimeS() - o.flightTimeS()));
