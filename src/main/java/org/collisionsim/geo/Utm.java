@@ -20,12 +20,16 @@ public final class Utm {
     private static final CoordinateReferenceSystem WGS84 =
             CRS.createFromParameters("WGS84", "+proj=longlat +datum=WGS84 +no_defs");
 
+    /**
+     * A cache of derived data, not run state: one projection per zone and hemisphere, a pure function of them,
+     * shared by every run in the JVM (a projection keeps nothing of its callers; its transforms are per thread).
+     */
+    private static final Map<Long, Utm> CACHE = new ConcurrentHashMap<>();
+
     private final int zone;
     private final boolean south;
     private final ThreadLocal<CoordinateTransform> forward;
     private final ThreadLocal<CoordinateTransform> inverse;
-
-    private static final Map<Long, Utm> CACHE = new ConcurrentHashMap<>();
 
     private Utm(int zone, boolean south) {
         this.zone = zone;

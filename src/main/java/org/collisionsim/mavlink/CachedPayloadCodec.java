@@ -48,7 +48,7 @@ public final class CachedPayloadCodec implements MavlinkPayloadSerializer, Mavli
 
     private static final int MAX_ENUM_VALUES_KEPT = 1024;
 
-    /** Decoded enum values (immutable) by enum class and number. */
+    /** Decoded enum values (immutable) by enum class and number: a cache of derived data, bounded per class. */
     private static final ClassValue<Map<Integer, EnumValue<?>>> ENUM_VALUES = new ClassValue<>() {
         @Override
         protected Map<Integer, EnumValue<?>> computeValue(Class<?> type) {
