@@ -37,7 +37,8 @@ final class DroneRun implements DroneListener {
     private final boolean recordTracks;
     private final ExperimentListener listener;
     private final Object notifier;
-    private final List<TrackSample> track = new ArrayList<>();
+    /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection on the MAVLink I/O thread. */
+    private final List<Report> track = new ArrayList<>();
 
     private volatile boolean testRunning;
     private volatile int waypointsReached;
@@ -72,11 +73,8 @@ final class DroneRun implements DroneListener {
         long now = clock.nanos();
         if (s.hasPosition()) {
             if (recordTracks) {
-                UtmPoint u = utm.toUtm(s.position());
                 synchronized (track) {
-                    track.add(new TrackSample(now / 1e9, s.position().latDeg(), s.position().lonDeg(),
-                            s.relativeAltM(), u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(),
-                            s.mode().name()));
+                    track.add(new Report(now, s));
                 }
             }
             if (testRunning) {
@@ -143,8 +141,21 @@ final class DroneRun implements DroneListener {
     }
 
     List<TrackSample> track() {
+        List<Report> reports;
         synchronized (track) {
-            return List.copyOf(track);
+            reports = List.copyOf(track);
         }
+        List<TrackSample> out = new ArrayList<>(reports.size());
+        for (Report r : reports) {
+            DroneState s = r.state();
+            UtmPoint u = utm.toUtm(s.position());
+            out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),
+                    u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name()));
+        }
+        return out;
+    }
+
+    /** One position report as it arrived. */
+    private record Report(long nanos, DroneState state) {
     }
 }
