@@ -22,10 +22,6 @@ import java.util.random.RandomGenerator;
  */
 public final class BeaconExchange {
 
-    /** A beacon as one receiver holds it. */
-    public record Received(Beacon beacon, long receivedNanos) {
-    }
-
     /**
      * Counters since start: beacons received (sent by drones), link decisions taken (one per sender × other known
      * drone), delivered, lost by the link model, and malformed datagrams the Broker dropped.
@@ -108,8 +104,8 @@ public final class BeaconExchange {
     }
 
     /** As {@link #beaconsFor}, with the time each beacon arrived (the receiver's t_send). */
-    public synchronized Map<Integer, Received> receivedFor(int receiverId, long nowNanos) {
-        Map<Integer, Received> out = new LinkedHashMap<>();
+    public synchronized Map<Integer, TimedBeacon> receivedFor(int receiverId, long nowNanos) {
+        Map<Integer, TimedBeacon> out = new LinkedHashMap<>();
         Node r = byId.get(receiverId);
         if (r == null) {
             return out;
@@ -122,7 +118,7 @@ public final class BeaconExchange {
             if (nowNanos - r.receivedAt[s] > expirationNanos) {
                 r.inbox[s] = null;
             } else {
-                out.put((int) b.droneId(), new Received(b, r.receivedAt[s]));
+                out.put((int) b.droneId(), new TimedBeacon(b, r.receivedAt[s]));
             }
         }
         return out;

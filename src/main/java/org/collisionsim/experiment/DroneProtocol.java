@@ -3,10 +3,8 @@ package org.collisionsim.experiment;
 import java.io.IOException;
 import java.net.InetSocketAddress;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import org.collisionsim.avoidance.AvoidanceActions;
@@ -89,11 +87,8 @@ final class DroneProtocol implements BeaconSource, AvoidanceActions {
             return;
         }
         TimedBeacon own = beaconing == null ? null : beaconing.lastSent();
-        Map<Integer, TimedBeacon> neighbours = new HashMap<>();
-        exchange.receivedFor(drone.id(), nowNanos)
-                .forEach((id, r) -> neighbours.put(id, new TimedBeacon(r.beacon(), r.receivedNanos())));
         List<Transition> fired = detector.step(nowNanos, new DetectorInput(position(s), s.groundSpeedMps(), own,
-                neighbours));
+                exchange.receivedFor(drone.id(), nowNanos)));
         for (Transition t : fired) {
             listener.event(String.format(Locale.ROOT, "drone %d: transition %d %s -> %s (%s)", drone.id(),
                     t.number(), t.from(), t.to(), detector.avoidingId() < 0 ? "done" : "drone "

@@ -60,7 +60,7 @@ class BeaconExchangeTest {
         ex.receive(beacon(1, 0, 10, 0), clock.nanos());
         clock.advance(Duration.ofSeconds(10));
         assertThat(ex.receivedFor(2, clock.nanos())).containsOnlyKeys(1);
-        assertThat(ex.receivedFor(2, clock.nanos()).get(1).receivedNanos()).isZero();
+        assertThat(ex.receivedFor(2, clock.nanos()).get(1).atNanos()).isZero();
         clock.advanceMillis(1);
         assertThat(ex.beaconsFor(2, clock.nanos())).isEmpty();
         // A sender that restarts its sequence after expiry is heard again.
