@@ -15,7 +15,6 @@ import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.geo.UtmPoint;
-import org.collisionsim.mavlink.Drone;
 import org.collisionsim.mavlink.DroneListener;
 import org.collisionsim.mavlink.DroneState;
 import org.collisionsim.mavlink.MavController;
