@@ -1,6 +1,6 @@
 package org.collisionsim.avoidance;
 
-import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.clock.SimClock;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -22,19 +22,19 @@ public final class Broker implements AutoCloseable {
 
     private final DatagramChannel channel;
     private final BeaconExchange exchange;
-    private final SimScheduler scheduler;
+    private final SimClock clock;
     private final Thread receiver;
 
-    private Broker(DatagramChannel channel, BeaconExchange exchange, SimScheduler scheduler) {
+    private Broker(DatagramChannel channel, BeaconExchange exchange, SimClock clock) {
         this.channel = channel;
         this.exchange = exchange;
-        this.scheduler = scheduler;
+        this.clock = clock;
         this.receiver = new Thread(this::receiveLoop, "broker-receive");
         this.receiver.setDaemon(true);
     }
 
-    /** Binds {@code address} (port 0 for an ephemeral one) and starts receiving. */
-    public static Broker start(InetSocketAddress address, BeaconExchange exchange, SimScheduler scheduler)
+    /** Binds {@code address} (port 0 for an ephemeral one) and starts receiving; beacons are stamped by the clock. */
+    public static Broker start(InetSocketAddress address, BeaconExchange exchange, SimClock clock)
             throws IOException {
         DatagramChannel channel = DatagramChannel.open();
         try {
@@ -45,10 +45,11 @@ public final class Broker implements AutoCloseable {
             channel.close();
             throw new IOException("broker cannot bind " + address + ": " + e.getMessage(), e);
         }
-        Broker broker = new Broker(channel, exchange, scheduler);
+        Broker broker = new Broker(channel, exchange, clock);
         broker.receiver.start();
         return broker;
     }
+
     /** Where the Beaconings must send (the bound port when started on port 0). */
     public InetSocketAddress address() {
         try {
@@ -83,7 +84,7 @@ public final class Broker implements AutoCloseable {
             buffer.flip();
             Optional<Beacon> beacon = BeaconCodec.decode(buffer);
             if (beacon.isPresent()) {
-                exchange.receive(beacon.get(), scheduler.clock().nanos());
+                exchange.receive(beacon.get(), clock.nanos());
             } else {
                 exchange.countMalformed();
             }

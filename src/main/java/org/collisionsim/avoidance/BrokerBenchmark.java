@@ -77,7 +77,7 @@ public final class BrokerBenchmark {
                 (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
         AtomicLong sent = new AtomicLong();
         try (SimScheduler scheduler = new SimScheduler(new ScaledClock(1), "bench-beaconing", 1);
-             Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler);
+             Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler.clock());
              DatagramChannel out = DatagramChannel.open()) {
             out.connect(broker.address());
             ByteBuffer buffer = ByteBuffer.allocateDirect(BeaconCodec.MAX_BYTES);

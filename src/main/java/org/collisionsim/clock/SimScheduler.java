@@ -9,7 +9,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * Periodic work (beacons, risk checks, physics ticks) on simulated periods: a period of P simulated
+ * Periodic work (beacons, risk checks, collision checks) on simulated periods: a period of P simulated
  * milliseconds runs every P / speedup wall milliseconds. A task that throws is logged and keeps its
  * schedule, so one failing drone does not stop the others.
  */

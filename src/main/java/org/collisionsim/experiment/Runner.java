@@ -51,7 +51,7 @@ public final class Runner {
              // Bound before any vehicle boots, so a taken port fails at once; null without the protocol.
              Broker broker = spec.protocolOn() ? Broker.start(spec.protocol().brokerAddress(),
                      new BeaconExchange(spec.link(), spec.protocol().beaconExpiration(),
-                             new SplittableRandom(spec.experiment().seed())), scheduler) : null;
+                             new SplittableRandom(spec.experiment().seed())), clock) : null;
              VehicleBackend backend = backends.create(spec, clock);
              MavController controller = new MavController(clock, MavControllerConfig.defaults())) {
             controller.start();

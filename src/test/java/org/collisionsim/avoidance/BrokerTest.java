@@ -59,7 +59,7 @@ class BrokerTest {
 
     private Broker broker(LinkModel link) throws IOException {
         BeaconExchange exchange = new BeaconExchange(link, Duration.ofSeconds(10), new SplittableRandom(3));
-        Broker b = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler);
+        Broker b = Broker.start(new InetSocketAddress("127.0.0.1", 0), exchange, scheduler.clock());
         open.add(b);
         return b;
     }

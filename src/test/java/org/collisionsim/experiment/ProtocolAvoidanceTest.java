@@ -27,8 +27,7 @@ class ProtocolAvoidanceTest {
         GeoPoint home = new GeoPoint(39.48, -0.35, 0);
         try (SimScheduler scheduler = new SimScheduler(clock, "test-tasks", 1);
              Broker broker = Broker.start(new InetSocketAddress("127.0.0.1", 0),
-                     new BeaconExchange(new Unrestricted(), Duration.ofSeconds(2), new SplittableRandom(1)),
-                     scheduler)) {
+                     new BeaconExchange(new Unrestricted(), Duration.ofSeconds(2), new SplittableRandom(1)), clock)) {
             ProtocolAvoidance avoidance = new ProtocolAvoidance(ProtocolConfig.defaults(), broker, scheduler,
                     Utm.containing(home), Map.of(1, List.of(MissionItem.waypoint(home))), ExperimentListener.SILENT);
 
