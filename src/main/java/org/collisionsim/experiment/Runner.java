@@ -46,6 +46,10 @@ public final class Runner {
     }
 
     public RunResult run(RunSpec spec, ExperimentListener listener) throws InputException, IOException {
+        if ("sitl".equals(spec.backend()) && spec.experiment().drones() > SitlBackend.MAX_DRONES) {
+            throw new InputException("--drones: SITL flies at most " + SitlBackend.MAX_DRONES
+                    + " drones (8-bit MAVLink system ids), the scenario has " + spec.experiment().drones());
+        }
         SimClock clock = new ScaledClock(spec.experiment().speedup());
         try (SimScheduler scheduler = new SimScheduler(clock, "sim-tasks", 2);
              // Bound before any vehicle boots, so a taken port fails at once; null without the protocol.

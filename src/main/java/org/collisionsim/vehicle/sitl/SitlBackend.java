@@ -59,7 +59,10 @@ public final class SitlBackend implements VehicleBackend {
         return "sitl";
     }
 
-    /** A SITL vehicle; drone ids are 1..255 (the MAVLink system id is set to the drone id). */
+    /** Drone ids are 1..255: the MAVLink system id is set to the drone id. */
+    public static final int MAX_DRONES = 255;
+
+    /** A SITL vehicle; drone ids are 1..{@link #MAX_DRONES} (the MAVLink system id is set to the drone id). */
     @Override
     public SitlVehicle create(int droneId, GeoPoint home, double headingDeg, InetSocketAddress controllerUdp) {
         SitlVehicle vehicle = new SitlVehicle(droneId, home, headingDeg, settings, instances, open::remove);
