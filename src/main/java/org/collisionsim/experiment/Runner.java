@@ -27,7 +27,7 @@ import org.collisionsim.vehicle.sitl.SitlBackend;
 public final class Runner {
 
     /** The SITL defaults file, in config/. */
-    public static final String SITL_DEFAULTS = "sitl-defaults.parm";
+    public static final String SITL_DEFAULTS = "sitl-defaults.param";
 
     /** Makes a run's vehicle backend (tests wrap the real one to reach its vehicles). */
     interface Backends {

@@ -28,7 +28,7 @@ public final class SitlBackend implements VehicleBackend {
 
     /**
      * @param binary       the arducopter executable (see {@link SitlBinary#resolve})
-     * @param defaultsParm parameter defaults, e.g. config/sitl-defaults.parm
+     * @param defaultsParm parameter defaults, e.g. config/sitl-defaults.param
      * @param workRoot     the run's output folder
      * @param speedup      simulation speed-up, &gt; 0 (1 = real time)
      * @throws InputException if the binary is not an executable file, the defaults file is unusable or the

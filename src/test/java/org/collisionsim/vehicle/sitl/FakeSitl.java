@@ -73,7 +73,7 @@ final class FakeSitl {
 
     /** A backend around a fake binary, with short timeouts, reserving instances machine-wide like production. */
     static SitlBackend backend(Path binary, Path workRoot, Duration startTimeout) throws InputException {
-        return new SitlBackend(SitlBackend.settings(binary, Path.of("config/sitl-defaults.parm"), workRoot, 10,
+        return new SitlBackend(SitlBackend.settings(binary, Path.of("config/sitl-defaults.param"), workRoot, 10,
                 startTimeout, Duration.ofMillis(500)), SitlInstances.machineWide());
     }
 }

@@ -36,7 +36,7 @@ class SitlBackendSitlTest {
     void twoDronesBootSpeakMavlinkWithTheirOwnSystemIdsAndStopCleanly() throws Exception {
         ProcessHandle first;
         ProcessHandle second;
-        try (SitlBackend backend = new SitlBackend(binary, Path.of("config/sitl-defaults.parm"), workRoot, 1);
+        try (SitlBackend backend = new SitlBackend(binary, Path.of("config/sitl-defaults.param"), workRoot, 1);
                 SitlVehicle one = backend.create(1, new GeoPoint(39.48002291664762, -0.349832986208919, 0), 90, null);
                 SitlVehicle two = backend.create(2, new GeoPoint(39.48678405952241, -0.3412982989545824, 0), 180,
                         null)) {

@@ -14,7 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 /** The user-facing checks: binary, defaults file, speed-up. */
 class SitlInputTest {
 
-    private static final Path DEFAULTS = Path.of("config/sitl-defaults.parm");
+    private static final Path DEFAULTS = Path.of("config/sitl-defaults.param");
 
     @TempDir
     Path dir;
