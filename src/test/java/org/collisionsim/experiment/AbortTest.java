@@ -149,6 +149,29 @@ class AbortTest {
     }
 
     /** Drone 1 passes a waypoint half way, so the test can act in the middle of its flight. */
+    @Test
+    void aDroneThatLandsBeforeTheEndOfItsMissionAbortsTheRun() throws Exception {
+        // Drone 1's mission holds a LAND half way: the flight controller lands there, disarms and flies no more
+        Scenario thesis = Flights.scenario("1-perpendicular");
+        Mission m1 = thesis.mission(1);
+        GeoPoint a = m1.items().get(0).position();
+        GeoPoint b = m1.items().get(1).position();
+        MissionItem landHalfWay = new MissionItem(MissionItem.CMD_NAV_LAND, MissionItem.FRAME_GLOBAL_RELATIVE_ALT,
+                0, 0, 0, 0, (a.latDeg() + b.latDeg()) / 2, (a.lonDeg() + b.lonDeg()) / 2, 0, true);
+        Scenario scenario = new Scenario(thesis.name(), thesis.folder(), List.of(new Mission(m1.name(), m1.source(),
+                List.of(m1.items().get(0), landHalfWay, m1.items().get(1))), thesis.mission(2)), thesis.speedsMps());
+        Flights.Log log = new Flights.Log();
+        RunResult r = keepingRunner().run(Flights.spec(scenario, temp, temp.resolve("out"), false,
+                Experiment.CollisionPolicy.STOP), log);
+
+        assertThat(r.outcome()).as(log::toString).isEqualTo("aborted");
+        assertThat(r.abortReason()).as(log::toString).startsWith("drone 1 landed after waypoint")
+                .endsWith("of 3, before the end of its mission");
+        assertThat(r.drones().get(0).landed()).isTrue();
+        assertThat(r.drones().get(1).landed()).as(log::toString).isTrue();
+        assertThat(backend.emulated(2).state().armed()).isFalse();
+    }
+
     private static Scenario withHalfWayPoint(Scenario s) {
         Mission m = s.mission(1);
         GeoPoint a = m.items().get(0).position();
