@@ -6,8 +6,8 @@ import io.dronefleet.mavlink.common.MissionItemInt;
 import io.dronefleet.mavlink.util.EnumValue;
 import org.collisionsim.mission.MissionItem;
 
-/** Conversions between {@link MissionItem} and MISSION_ITEM / MISSION_ITEM_INT. */
-final class MissionMessages {
+/** Conversions between {@link MissionItem} and MISSION_ITEM / MISSION_ITEM_INT, for both ends of a link. */
+public final class MissionMessages {
 
     /** MISSION_ITEM.current value that makes a GUIDED drone fly to the item at once. */
     static final int CURRENT_GUIDED_GOTO = 2;
@@ -15,10 +15,26 @@ final class MissionMessages {
     private MissionMessages() {
     }
 
+    /** MISSION_ITEM_INT when {@code asInt} (the answer to MISSION_REQUEST_INT), else MISSION_ITEM. */
+    public static Object toMessage(MissionItem item, int seq, int current, int targetSystem, int targetComponent,
+                                   boolean asInt) {
+        return asInt ? toItemInt(item, seq, current, targetSystem, targetComponent)
+                : toItem(item, seq, current, targetSystem, targetComponent);
+    }
+
     static io.dronefleet.mavlink.common.MissionItem toItem(MissionItem item, int seq, int current, DroneLink link) {
+        return toItem(item, seq, current, link.targetSystem(), link.targetComponent());
+    }
+
+    static MissionItemInt toItemInt(MissionItem item, int seq, int current, DroneLink link) {
+        return toItemInt(item, seq, current, link.targetSystem(), link.targetComponent());
+    }
+
+    private static io.dronefleet.mavlink.common.MissionItem toItem(MissionItem item, int seq, int current,
+                                                                   int targetSystem, int targetComponent) {
         return io.dronefleet.mavlink.common.MissionItem.builder()
-                .targetSystem(link.targetSystem())
-                .targetComponent(link.targetComponent())
+                .targetSystem(targetSystem)
+                .targetComponent(targetComponent)
                 .seq(seq)
                 .frame(EnumValue.<MavFrame>create(item.frame()))
                 .command(EnumValue.<MavCmd>create(item.command()))
@@ -29,10 +45,11 @@ final class MissionMessages {
                 .build();
     }
 
-    static MissionItemInt toItemInt(MissionItem item, int seq, int current, DroneLink link) {
+    private static MissionItemInt toItemInt(MissionItem item, int seq, int current, int targetSystem,
+                                            int targetComponent) {
         return MissionItemInt.builder()
-                .targetSystem(link.targetSystem())
-                .targetComponent(link.targetComponent())
+                .targetSystem(targetSystem)
+                .targetComponent(targetComponent)
                 .seq(seq)
                 .frame(EnumValue.<MavFrame>create(item.frame()))
                 .command(EnumValue.<MavCmd>create(item.command()))
@@ -45,7 +62,7 @@ final class MissionMessages {
     }
 
     /** The sequence number of a MISSION_ITEM(_INT), or -1 for any other message. */
-    static int seqOf(Object payload) {
+    public static int seqOf(Object payload) {
         if (payload instanceof io.dronefleet.mavlink.common.MissionItem m) {
             return m.seq();
         }
@@ -56,7 +73,7 @@ final class MissionMessages {
     }
 
     /** The item a MISSION_ITEM(_INT) carries; call only when {@link #seqOf} is not -1. */
-    static MissionItem fromMessage(Object payload) {
+    public static MissionItem fromMessage(Object payload) {
         if (payload instanceof io.dronefleet.mavlink.common.MissionItem m) {
             return new MissionItem(m.command().value(), m.frame().value(), m.param1(), m.param2(), m.param3(),
                     m.param4(), m.x(), m.y(), m.z(), m.autocontinue() != 0);

@@ -41,6 +41,7 @@ import org.collisionsim.geo.Geodesy;
 import org.collisionsim.mavlink.CopterMode;
 import org.collisionsim.mavlink.DroneState;
 import org.collisionsim.mavlink.MavCodec;
+import org.collisionsim.mavlink.MissionMessages;
 import org.collisionsim.mission.MissionItem;
 
 /**
@@ -955,14 +956,11 @@ public final class EmulatedCopter {
     private void handleMission(Object payload) {
         if (payload instanceof io.dronefleet.mavlink.common.MissionItem m) {
             if (addressedToMe(m.targetSystem())) {
-                onMissionItem(m.seq(), m.current(), new MissionItem(m.command().value(), m.frame().value(),
-                        m.param1(), m.param2(), m.param3(), m.param4(), m.x(), m.y(), m.z(), m.autocontinue() != 0));
+                onMissionItem(m.seq(), m.current(), MissionMessages.fromMessage(m));
             }
         } else if (payload instanceof MissionItemInt m) {
             if (addressedToMe(m.targetSystem())) {
-                onMissionItem(m.seq(), m.current(), new MissionItem(m.command().value(), m.frame().value(),
-                        m.param1(), m.param2(), m.param3(), m.param4(), m.x() / 1e7, m.y() / 1e7, m.z(),
-                        m.autocontinue() != 0));
+                onMissionItem(m.seq(), m.current(), MissionMessages.fromMessage(m));
             }
         } else if (payload instanceof MissionCount c) {
             if (addressedToMe(c.targetSystem())) {
@@ -1072,21 +1070,8 @@ public final class EmulatedCopter {
             missionAck(MavMissionResult.MAV_MISSION_INVALID_SEQUENCE);
             return;
         }
-        MissionItem it = mission.get(seq);
-        int current = seq == currentSeq ? 1 : 0;
-        if (asInt) {
-            outgoing.add(MissionItemInt.builder().targetSystem(peerSystemId).targetComponent(peerComponentId).seq(seq)
-                    .frame(EnumValue.create(it.frame())).command(EnumValue.create(it.command())).current(current)
-                    .autocontinue(it.autocontinue() ? 1 : 0).param1(it.param1()).param2(it.param2())
-                    .param3(it.param3()).param4(it.param4()).x((int) Math.round(it.latDeg() * 1e7))
-                    .y((int) Math.round(it.lonDeg() * 1e7)).z((float) it.altM()).build());
-        } else {
-            outgoing.add(io.dronefleet.mavlink.common.MissionItem.builder().targetSystem(peerSystemId)
-                    .targetComponent(peerComponentId).seq(seq).frame(EnumValue.create(it.frame()))
-                    .command(EnumValue.create(it.command())).current(current).autocontinue(it.autocontinue() ? 1 : 0)
-                    .param1(it.param1()).param2(it.param2()).param3(it.param3()).param4(it.param4())
-                    .x((float) it.latDeg()).y((float) it.lonDeg()).z((float) it.altM()).build());
-        }
+        outgoing.add(MissionMessages.toMessage(mission.get(seq), seq, seq == currentSeq ? 1 : 0, peerSystemId,
+                peerComponentId, asInt));
     }
 
     private void onSetCurrent(int seq) {
