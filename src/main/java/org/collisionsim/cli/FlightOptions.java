@@ -9,6 +9,8 @@ import org.collisionsim.avoidance.ProtocolConfigLoader;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.mission.InputException;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.vehicle.sitl.SitlBinary;
 import picocli.CommandLine.Option;
 
@@ -44,7 +46,7 @@ final class FlightOptions {
     Path protocolConfig;
 
     double speedup() throws InputException {
-        return positive("--speedup", speedup != null ? speedup : "sitl".equals(backend) ? 1 : 10);
+        return positive("--speedup", speedup != null ? speedup : SitlBackend.NAME.equals(backend) ? 1 : 10);
     }
 
     double minAltitudeM() throws InputException {
@@ -59,7 +61,7 @@ final class FlightOptions {
     }
 
     Path sitlBinary() throws InputException {
-        return "sitl".equals(backend) ? SitlBinary.resolve(sitlBin, System.getenv()) : null;
+        return SitlBackend.NAME.equals(backend) ? SitlBinary.resolve(sitlBin, System.getenv()) : null;
     }
 
     ProtocolConfig protocol() throws InputException {
@@ -71,7 +73,7 @@ final class FlightOptions {
     }
 
     void checkBackend() throws InputException {
-        if (!Set.of("emulated", "sitl").contains(backend)) {
+        if (!Set.of(EmulatedBackend.NAME, SitlBackend.NAME).contains(backend)) {
             throw new InputException("--backend: unknown backend '" + backend + "' (emulated, sitl)");
         }
     }

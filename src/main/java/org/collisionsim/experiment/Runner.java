@@ -46,7 +46,7 @@ public final class Runner {
     }
 
     public RunResult run(RunSpec spec, ExperimentListener listener) throws InputException, IOException {
-        if ("sitl".equals(spec.backend()) && spec.experiment().drones() > SitlBackend.MAX_DRONES) {
+        if (SitlBackend.NAME.equals(spec.backend()) && spec.experiment().drones() > SitlBackend.MAX_DRONES) {
             throw new InputException("--drones: SITL flies at most " + SitlBackend.MAX_DRONES
                     + " drones (8-bit MAVLink system ids), the scenario has " + spec.experiment().drones());
         }
@@ -83,7 +83,7 @@ public final class Runner {
     static VehicleBackend backend(RunSpec spec, SimClock clock) throws InputException {
         return switch (spec.backend()) {
             case EmulatedBackend.NAME -> new EmulatedBackend(clock, EmulatorOptions.arduCopter357());
-            case "sitl" -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS), spec.outDir(),
+            case SitlBackend.NAME -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS), spec.outDir(),
                     spec.experiment().speedup());
             default -> throw new InputException("--backend: unknown backend '" + spec.backend()
                     + "' (emulated, sitl)");

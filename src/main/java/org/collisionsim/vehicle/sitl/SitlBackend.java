@@ -56,8 +56,10 @@ public final class SitlBackend implements VehicleBackend {
 
     @Override
     public String name() {
-        return "sitl";
+        return NAME;
     }
+
+    public static final String NAME = "sitl";
 
     /** Drone ids are 1..255: the MAVLink system id is set to the drone id. */
     public static final int MAX_DRONES = 255;
