@@ -103,9 +103,10 @@ public final class BrokerBenchmark {
                     }
                     BeaconCodec.encode(new Beacon((short) i, (short) 0, seq[i]++, ProtocolState.NORMAL, (short) -1,
                             (float) d[3], 1_000_000L, points), buffer);
+                    // Counted before the write: the Broker may handle it before this thread runs on.
+                    sent.incrementAndGet();
                     try {
                         out.write(buffer);
-                        sent.incrementAndGet();
                     } catch (ClosedChannelException e) {
                         return; // the run is over
                     } catch (IOException e) {
@@ -119,7 +120,8 @@ public final class BrokerBenchmark {
             double cpuS = (os.getProcessCpuTime() - cpu0) / 1e9;
             double brokerCpuS = (threads.getThreadCpuTime(broker.receiveThreadId()) - brokerCpu0) / 1e9;
             BeaconExchange.Stats s = exchange.stats();
-            return new Result(drones, Duration.ofNanos((long) (wallS * 1e9)), sent.get(), s.beacons(),
+            long sentCount = sent.get(); // read after the stats, so it covers every beacon they count
+            return new Result(drones, Duration.ofNanos((long) (wallS * 1e9)), sentCount, s.beacons(),
                     s.beacons() / wallS, s.decisions() / wallS,
                     s.decisions() == 0 ? 0 : s.delivered() / (double) s.decisions(),
                     100 * cpuS / wallS, 100 * brokerCpuS / wallS);
