@@ -19,6 +19,7 @@ import org.collisionsim.protocol.Protocol;
 import org.collisionsim.experiment.Experiment;
 import org.collisionsim.experiment.ExperimentConfig;
 import org.collisionsim.experiment.RunSpec;
+import org.collisionsim.experiment.VehicleOptions;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.mission.Scenario;
@@ -41,14 +42,16 @@ import org.collisionsim.vehicle.Wind;
  * @param clock           "virtual" or "scaled" ({@link ClockMode#label()}); speedup matters only when scaled
  * @param wind            {@code --wind}'s notation
  * @param gpsNoiseM       {@code --gps-noise}
+ * @param vehicles        how the runs reach their vehicles (addresses, MAVProxy, the VMs)
  */
 public record BatteryPlan(int version, String backend, double speedup, String clock, double minAltitudeM, String link,
                           String protocol, List<String> protocolJars, String protocolFile, String configDir, String sitlBinary, double startJitterS, String wind, double gpsNoiseM,
+                          PlanVehicles vehicles,
                           int runsPerScenario, long firstSeed, List<PlannedRun> runs) {
 
     public static final String FILE = "plan.json";
     public static final String PROTOCOL_FILE = "protocol.properties";
-    private static final int VERSION = 3;
+    private static final int VERSION = 4;
     /** The runs without avoidance. */
     private static final String NO_PROTOCOL = "none";
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
@@ -61,7 +64,7 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
     /** The shared options of a battery, as the command line gave them. */
     public record Options(String backend, double speedup, ClockMode clock, double minAltitudeM, String link, String protocol,
                           List<Path> protocolJars, Path configDir, Path sitlBinary, Duration startJitter, Wind wind,
-                          double gpsNoiseM) {
+                          double gpsNoiseM, VehicleOptions vehicles) {
     }
 
     /** {@code --runs}: 1..100000 seeds per scenario. */
@@ -96,6 +99,16 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
         return folders;
     }
 
+    /** The most drones any of these scenarios flies (how many VMs a battery needs). */
+    public static int mostDrones(List<Path> scenarioDirs, double minAltitudeM) throws InputException {
+        ScenarioLoader loader = new ScenarioLoader();
+        int most = 0;
+        for (Path f : scenarioDirs) {
+            most = Math.max(most, loader.load(f, minAltitudeM, null).droneCount());
+        }
+        return most;
+    }
+
     /** Each scenario with and without avoidance for seeds firstSeed .. firstSeed + runs − 1. */
     public static BatteryPlan of(List<Path> scenarioDirs, Options o, int runsPerScenario, long firstSeed) {
         List<PlannedRun> runs = new ArrayList<>();
@@ -115,7 +128,7 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
                 o.protocolJars().stream().map(j -> j.toAbsolutePath().normalize().toString()).toList(), PROTOCOL_FILE,
                 o.configDir().toAbsolutePath().normalize().toString(),
                 o.sitlBinary() == null ? null : o.sitlBinary().toAbsolutePath().toString(),
-                o.startJitter().toMillis() / 1000.0, o.wind().spec(), o.gpsNoiseM(), runsPerScenario, firstSeed, runs);
+                o.startJitter().toMillis() / 1000.0, o.wind().spec(), o.gpsNoiseM(), PlanVehicles.of(o.vehicles()), runsPerScenario, firstSeed, runs);
     }
 
     /** Writes plan.json and the protocol parameters into the battery folder (each atomically). */
@@ -168,7 +181,8 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
         Protocol flown = r.protocol() ? catalog.find(protocol).configure(file) : catalog.find(NO_PROTOCOL).configure(null);
         return new RunSpec(scenario, backend, config, sitlBinary == null ? null : Path.of(sitlBinary),
                 Path.of(configDir), batteryDir.resolve(r.folder()), flown, MediumConfig.load(file),
-                LinkModels.parse(link), r.protocol() ? Experiment.CollisionPolicy.STOP : Experiment.CollisionPolicy.RECORD);
+                LinkModels.parse(link), r.protocol() ? Experiment.CollisionPolicy.STOP : Experiment.CollisionPolicy.RECORD)
+                .withVehicles(vehicles.options());
     }
 
     /** A run is done once its summary.json exists (written atomically at the end of the run). */

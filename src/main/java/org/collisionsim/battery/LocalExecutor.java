@@ -35,6 +35,14 @@ public final class LocalExecutor {
         return (int) jobs;
     }
 
+    /** Runs at once cannot share one controller port (a fixed {@code --port}). */
+    public static void checkPort(int port, int jobs) throws InputException {
+        if (port != 0 && jobs > 1) {
+            throw new InputException("--port " + port + ": runs at once cannot share one port; give --jobs 1 or "
+                    + "--port 0");
+        }
+    }
+
     /**
      * @param listeners what each run reports to (a run log, or the console with --verbose)
      * @param finished  told of every run as it ends, from the worker's thread

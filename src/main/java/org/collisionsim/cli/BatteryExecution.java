@@ -20,6 +20,7 @@ import org.collisionsim.battery.SlurmExecutor;
 import org.collisionsim.experiment.ConsoleProgress;
 import org.collisionsim.experiment.ExperimentListener;
 import org.collisionsim.mission.InputException;
+import org.collisionsim.vehicle.vagrant.VagrantBackend;
 
 /**
  * Carries out runs of a battery's plan with the executor the options name, then (local) reports the folder:
@@ -49,8 +50,31 @@ final class BatteryExecution {
         }
     }
 
-    int jobs() {
-        return options.jobs != null ? options.jobs : Runtime.getRuntime().availableProcessors();
+    /**
+     * Checks the options against the plan's vehicles, before the plan is written or resumed: a fleet of VMs is this
+     * machine's and flies one run at a time, and runs at once cannot share one controller port.
+     */
+    void checkFor(String backend, int port) throws InputException {
+        boolean vms = VagrantBackend.NAME.equals(backend);
+        if (vms && options.executor.equals(SlurmExecutor.NAME)) {
+            throw new InputException("--executor slurm: the drone VMs are this machine's; fly a vagrant battery "
+                    + "with the local executor");
+        }
+        if (vms && options.jobs != null && options.jobs > 1) {
+            throw new InputException("--jobs: a fleet of VMs flies one run at a time (--backend vagrant), got "
+                    + options.jobs);
+        }
+        if (options.executor.equals("local")) {
+            LocalExecutor.checkPort(port, jobs(backend));
+        }
+    }
+
+    /** Runs at once: --jobs, else one per core; one on a fleet of VMs. */
+    int jobs(String backend) {
+        if (options.jobs != null) {
+            return options.jobs;
+        }
+        return VagrantBackend.NAME.equals(backend) ? 1 : Runtime.getRuntime().availableProcessors();
     }
 
     /** Runs (or submits) these runs of the plan; returns the exit code. */
@@ -68,7 +92,7 @@ final class BatteryExecution {
 
     private void runLocally(BatteryPlan plan, Path dir, List<PlannedRun> runs) throws InputException,
             InterruptedException {
-        int jobs = jobs();
+        int jobs = jobs(plan.backend());
         System.out.println("collisionsim: " + runs.size() + " runs on " + Math.min(jobs, runs.size())
                 + " workers; one line per run in " + dir.resolve(BatteryLog.FILE));
         RunTask task = new RunTask(plan, dir);

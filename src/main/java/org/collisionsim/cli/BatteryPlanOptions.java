@@ -6,8 +6,8 @@ import java.nio.file.Path;
 import java.util.List;
 import org.collisionsim.battery.BatteryPlan;
 import org.collisionsim.clock.ClockMode;
+import org.collisionsim.experiment.VehicleOptions;
 import org.collisionsim.mission.InputException;
-import org.collisionsim.vehicle.vagrant.VagrantBackend;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
@@ -39,16 +39,16 @@ final class BatteryPlanOptions {
     /** As above, on the given clock (bench battery's side-by-side run on the scaled clock). */
     BatteryPlan plan(Path dir, Path outDir, ClockMode clock, double speedup) throws InputException, IOException {
         flight.checkBackend();
-        if (VagrantBackend.NAME.equals(flight.backend)) {
-            // the plan does not carry the VM folder and addresses yet; said at once rather than after the boots
-            throw new InputException("--backend vagrant: batteries do not fly VMs yet; fly each scenario with "
-                    + "'collisionsim run SCENARIO --backend vagrant --vm-dir DIR'");
-        }
+        VehicleOptions vehicles = flight.vehicles();
+        new BatteryExecution(executor).checkFor(flight.backend, vehicles.controllerUdp().getPort());
         if (flight.mavlinkFault != null) {
             throw new InputException("--mavlink-fault: injected in single runs ('collisionsim run'), not batteries");
         }
         BatteryPlan.checkRuns(runs);
         List<Path> scenarios = BatteryPlan.scenarioFolders(dir, flight.minAltitudeM());
+        if (vehicles.vagrant() != null) {
+            vehicles.vagrant().checkFleetFor(BatteryPlan.mostDrones(scenarios, flight.minAltitudeM()));
+        }
         if (Files.exists(outDir.resolve(BatteryPlan.FILE))) {
             throw new InputException(outDir, "already holds a battery (plan.json); continue it with "
                     + "'collisionsim battery-resume " + outDir + "' or choose another --out");
@@ -56,7 +56,7 @@ final class BatteryPlanOptions {
         BatteryPlan plan = BatteryPlan.of(scenarios, new BatteryPlan.Options(flight.backend, speedup,
                 clock, flight.minAltitudeM(), flight.linkModel().spec(), flight.protocolName(), flight.allProtocolJars(),
                 FlightOptions.configDir(), flight.sitlBinary(),
-                flight.startJitter(), flight.wind(), flight.gpsNoiseM()), runs, flight.seed);
+                flight.startJitter(), flight.wind(), flight.gpsNoiseM(), vehicles), runs, flight.seed);
         plan.write(outDir, flight.protocol(), flight.medium());
         System.out.println("collisionsim: battery of " + scenarios.size() + " scenarios × 2 × " + runs + " seeds ("
                 + plan.runs().size() + " runs) on " + flight.backend + ", "

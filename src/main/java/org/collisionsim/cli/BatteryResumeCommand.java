@@ -34,6 +34,7 @@ final class BatteryResumeCommand implements Callable<Integer> {
         BatteryExecution execution = new BatteryExecution(executor);
         execution.check();
         BatteryPlan plan = BatteryPlan.read(dir);
+        execution.checkFor(plan.backend(), plan.vehicles().port());
         List<PlannedRun> missing = new ArrayList<>(plan.missing(dir));
         if (retryAborted) {
             missing.addAll(BatteryResults.collect(plan, dir).aborted(dir));

@@ -261,7 +261,7 @@ final class BenchCommand implements Runnable {
                     .filter(r -> r != null).mapToDouble(RunResult::testDurationS).sum();
             o.println();
             line(o, "runs", "%d (%d scenarios x 2 x %d seeds), %d workers, %s", plan.runs().size(),
-                    plan.runs().size() / 2 / battery.runs, battery.runs, Math.min(execution.jobs(),
+                    plan.runs().size() / 2 / battery.runs, battery.runs, Math.min(execution.jobs(plan.backend()),
                     plan.runs().size()), FlightOptions.pace(ClockMode.valueOf(plan.clock().toUpperCase(Locale.ROOT)),
                     plan.speedup()));
             line(o, "wall", "%.1f s (%.1f s per run)", wallS, wallS / plan.runs().size());

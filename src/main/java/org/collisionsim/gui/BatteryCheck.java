@@ -13,6 +13,7 @@ import org.collisionsim.clock.ClockMode;
 import org.collisionsim.battery.LocalExecutor;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.link.LinkModels;
+import org.collisionsim.experiment.VehicleOptions;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.protocol.thesis.ProtocolConfig;
 import org.collisionsim.protocol.thesis.ProtocolConfigLoader;
@@ -30,11 +31,11 @@ import org.collisionsim.vehicle.sitl.SitlBinary;
 final class BatteryCheck {
 
     /**
-     * The battery form as typed; the vehicles (backend, SITL binary) and the protocol's values are the desktop's
-     * configuration's.
+     * The battery form as typed; the vehicles (backend, SITL binary, VM folder, address) and the protocol's values
+     * are the desktop's configuration's.
      */
     record Form(String folder, String runs, String seed, String jobs, String speedup, String link,
-                String minAltitudeM, String backend, String sitlBinary, Map<String, String> protocol) {
+                String minAltitudeM, DesktopSettings desktop, Map<String, String> protocol) {
 
         Form {
             protocol = Map.copyOf(protocol);
@@ -46,15 +47,15 @@ final class BatteryCheck {
                     p.get("battery.seed", d.seed()), p.get("battery.jobs",
                     Integer.toString(Runtime.getRuntime().availableProcessors())),
                     p.get("battery.speedup", d.speedup()), p.get("battery.link", d.linkOption()),
-                    p.get("battery.minAltitudeM", d.minAltitudeM()), d.backend(), d.sitlBinary(), d.protocol());
+                    p.get("battery.minAltitudeM", d.minAltitudeM()), d, d.protocol());
         }
 
         Form withFolder(String f) {
-            return new Form(f, runs, seed, jobs, speedup, link, minAltitudeM, backend, sitlBinary, protocol);
+            return new Form(f, runs, seed, jobs, speedup, link, minAltitudeM, desktop, protocol);
         }
 
         Form withProtocol(Map<String, String> values) {
-            return new Form(folder, runs, seed, jobs, speedup, link, minAltitudeM, backend, sitlBinary, values);
+            return new Form(folder, runs, seed, jobs, speedup, link, minAltitudeM, desktop, values);
         }
 
         void save(Preferences p) {
@@ -102,16 +103,16 @@ final class BatteryCheck {
     }
 
     Checked check(Form f) throws InputException {
-        if (SettingsCheck.VAGRANT.equals(f.backend())) {
-            throw new InputException("--backend vagrant: batteries do not fly VMs yet: pick the built-in emulator "
-                    + "or a SITL binary in the configuration");
-        }
-        Path sitl = SitlBackend.NAME.equals(f.backend()) ? SitlBinary.resolve(f.sitlBinary(), env) : null;
+        String backend = SettingsCheck.checkBackend(f.desktop().backend());
+        Path sitl = SitlBackend.NAME.equals(backend) ? SitlBinary.resolve(f.desktop().sitlBinary(), env) : null;
+        VehicleOptions vehicles = SettingsCheck.vehicles(f.desktop());
         int runs = BatteryPlan.checkRuns(SettingsCheck.whole("--runs", f.runs(), Long.MIN_VALUE,
                 Long.MAX_VALUE));
         long seed = SettingsCheck.whole("--seed", f.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
-        int jobs = LocalExecutor.checkJobs(SettingsCheck.whole("--jobs", f.jobs(), Long.MIN_VALUE,
-                Long.MAX_VALUE));
+        // a fleet of VMs flies one run at a time, whatever the field says (the window's line shows it)
+        int jobs = vehicles.vagrant() != null ? 1 : LocalExecutor.checkJobs(SettingsCheck.whole("--jobs", f.jobs(),
+                Long.MIN_VALUE, Long.MAX_VALUE));
+        LocalExecutor.checkPort(vehicles.controllerUdp().getPort(), jobs);
         double speedup = SettingsCheck.positive("--speedup", f.speedup());
         String link = LinkModels.parse(f.link().strip()).spec();
         double minAltitudeM = SettingsCheck.positive("--min-altitude", f.minAltitudeM());
@@ -125,11 +126,14 @@ final class BatteryCheck {
         } catch (InvalidPathException e) {
             throw new InputException("not a valid path: " + e.getInput());
         }
-        String backend = sitl == null ? EmulatedBackend.NAME : SitlBackend.NAME;
-        // nobody watches a battery: on the emulator it flies on virtual time, as 'battery' does; SITL at the speed-up
-        ClockMode clock = sitl == null ? ClockMode.VIRTUAL : ClockMode.SCALED;
+        if (vehicles.vagrant() != null) {
+            vehicles.vagrant().checkFleetFor(BatteryPlan.mostDrones(scenarios, minAltitudeM));
+        }
+        // nobody watches a battery: on the emulator it flies on virtual time, as 'battery' does; vehicles at the
+        // speed-up
+        ClockMode clock = EmulatedBackend.NAME.equals(backend) ? ClockMode.VIRTUAL : ClockMode.SCALED;
         return new Checked(scenarios, new BatteryPlan.Options(backend, speedup, clock, minAltitudeM, link,
-                SettingsCheck.THESIS, List.of(), configDir, sitl, Duration.ZERO, Wind.CALM, 0), runs, seed, jobs,
+                SettingsCheck.THESIS, List.of(), configDir, sitl, Duration.ZERO, Wind.CALM, 0, vehicles), runs, seed, jobs,
                 protocol);
     }
 }

@@ -116,8 +116,11 @@ public final class BatteryWindow extends JFrame {
         fields = List.of(folder, runs, seed, jobs, speedup, link, minAltitudeM);
 
         JLabel vehicles = label("battery.vehicles");
-        vehicles.setText(SitlBackend.NAME.equals(initial.backend()) ? "ArduCopter SITL " + initial.sitlBinary()
-                : "built-in emulator");
+        vehicles.setText(switch (initial.desktop().backend()) {
+            case SitlBackend.NAME -> "ArduCopter SITL " + initial.desktop().sitlBinary();
+            case SettingsCheck.VAGRANT -> "drone VMs of " + initial.desktop().vmFolder() + ", one run at a time";
+            default -> "built-in emulator";
+        });
         JPanel form = new JPanel();
         form.setLayout(new BoxLayout(form, BoxLayout.X_AXIS));
         form.add(new Form("Scenarios and seeds")
@@ -217,7 +220,7 @@ public final class BatteryWindow extends JFrame {
 
     BatteryCheck.Form form() {
         return new BatteryCheck.Form(folder.getText(), runs.getText(), seed.getText(), jobs.getText(),
-                speedup.getText(), link.getText(), minAltitudeM.getText(), initial.backend(), initial.sitlBinary(),
+                speedup.getText(), link.getText(), minAltitudeM.getText(), initial.desktop(),
                 protocolValues);
     }
 

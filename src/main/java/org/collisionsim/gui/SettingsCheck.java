@@ -146,9 +146,7 @@ public final class SettingsCheck {
     }
 
     public Checked check(DesktopSettings s) throws InputException {
-        if (!List.of(EmulatedBackend.NAME, SitlBackend.NAME, VAGRANT).contains(s.backend())) {
-            throw new InputException("--backend: unknown backend '" + s.backend() + "' (emulated, sitl, vagrant)");
-        }
+        checkBackend(s.backend());
         double speedup = positive("--speedup", s.speedup());
         double minAltitudeM = positive("--min-altitude", s.minAltitudeM());
         long seed = whole("--seed", s.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
@@ -156,8 +154,7 @@ public final class SettingsCheck {
         int minRedrawPx = (int) whole("minimum redraw (px)", s.minRedrawPx(), 0, 1000);
         LinkModel link = LinkModels.parse(s.linkOption());
         Path sitl = SitlBackend.NAME.equals(s.backend()) ? SitlBinary.resolve(s.sitlBinary(), env) : null;
-        VehicleOptions vehicles = new VehicleOptions(VehicleOptions.controllerUdp(s.host().strip(),
-                (int) whole("--port", s.port(), Integer.MIN_VALUE, Integer.MAX_VALUE)), vms(s), null);
+        VehicleOptions vehicles = vehicles(s);
         Scenario all = scenario(s, minAltitudeM);
         int drones = (int) whole("--drones", s.drones(), 1, all.droneCount());
         ProtocolCatalog plugins = catalog();
@@ -169,6 +166,19 @@ public final class SettingsCheck {
         ProtocolChoice chosen = choice(plugins, name, s.protocol());
         return new Checked(all, drones, s.backend(), speedup, minAltitudeM, seed, link, sitl, vehicles, refreshMs,
                 minRedrawPx, s.protocolOn(), protocolOrDefaults(chosen), names);
+    }
+
+    static String checkBackend(String backend) throws InputException {
+        if (!List.of(EmulatedBackend.NAME, SitlBackend.NAME, VAGRANT).contains(backend)) {
+            throw new InputException("--backend: unknown backend '" + backend + "' (emulated, sitl, vagrant)");
+        }
+        return backend;
+    }
+
+    /** How the configuration's vehicles are reached: the controller's address and port, the VMs. */
+    static VehicleOptions vehicles(DesktopSettings s) throws InputException {
+        return new VehicleOptions(VehicleOptions.controllerUdp(s.host().strip(),
+                (int) whole("--port", s.port(), Integer.MIN_VALUE, Integer.MAX_VALUE)), vms(s), null);
     }
 
     /** The drone VMs of the vagrant backend (the command line's defaults beside the folder), else null. */

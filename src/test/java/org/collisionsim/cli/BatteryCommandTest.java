@@ -88,4 +88,15 @@ class BatteryCommandTest {
         assertThat(r.errLines().get(0)).contains(empty.toString(), "no scenario");
         assertThat(temp.resolve("out")).doesNotExist();
     }
+
+    @Test
+    void runsAtOnceCannotShareOneFixedPort() throws Exception {
+        Cli.Result r = Cli.execute("battery", Cli.THESIS.toString(), "--port", "14570", "--jobs", "2", "--out",
+                temp.resolve("out").toString());
+
+        assertThat(r.exit()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.errLines()).containsExactly("collisionsim: --port 14570: runs at once cannot share one port; "
+                + "give --jobs 1 or --port 0");
+        assertThat(temp.resolve("out")).doesNotExist();
+    }
 }

@@ -65,15 +65,10 @@ public final class VagrantBackend implements VehicleBackend {
             throws InputException {
         this.options = options;
         this.console = console;
-        List<Path> fleet = VmFleet.scan(options.vmDir());
-        if (drones > fleet.size()) {
-            throw new InputException(options.vmDir(), "--vm-dir: holds " + fleet.size() + " drone VM(s) (folders 1.."
-                    + fleet.size() + "), the scenario flies " + drones);
-        }
+        List<Path> used = VmFleet.forDrones(options.vmDir(), drones);
         VmCommand command = VmCommand.parse(options.vmCommand());
         String vagrant = Executables.find(options.vagrant(), "--vagrant-bin", System.getenv("PATH"),
                 "install Vagrant 2.3 or later, see vagrant/README.md").toString();
-        List<Path> used = fleet.subList(0, drones);
         for (int id = 1; id <= drones; id++) {
             vms.add(new VagrantCli(vagrant, used.get(id - 1), outDir.resolve("vagrant-" + id + ".log")));
         }

@@ -29,6 +29,11 @@ public record VagrantOptions(Path vmDir, String vagrant, String vmCommand, Path 
         }
     }
 
+    /** The fleet holds VMs 1..drones (a battery says so before its first run boots them). */
+    public void checkFleetFor(int drones) throws InputException {
+        VmFleet.forDrones(vmDir, drones);
+    }
+
     /** The known-hosts file when none is named: the fleet's own, so a key is trusted across runs. */
     public static Path defaultKnownHosts(Path vmDir) {
         return vmDir.resolve("known_hosts");

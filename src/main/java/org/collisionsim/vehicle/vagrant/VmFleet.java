@@ -57,4 +57,14 @@ final class VmFleet {
         }
         return folders;
     }
+
+    /** The folders of drones 1..drones; a fleet with fewer VMs than the scenario flies is bad input. */
+    static List<Path> forDrones(Path dir, int drones) throws InputException {
+        List<Path> fleet = scan(dir);
+        if (drones > fleet.size()) {
+            throw new InputException(dir, "--vm-dir: holds " + fleet.size() + " drone VM(s) (folders 1.."
+                    + fleet.size() + "), the scenario flies " + drones);
+        }
+        return fleet.subList(0, drones);
+    }
 }

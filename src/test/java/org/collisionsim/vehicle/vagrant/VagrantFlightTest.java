@@ -208,4 +208,67 @@ class VagrantFlightTest {
                 .hasMessage(vm.fleet() + ": --vm-dir: holds 1 drone VM(s) (folders 1..1), the scenario flies 2");
         assertThat(vm.calls(1)).isEmpty();
     }
+
+    /** A battery on the fleet: each run boots the VMs, flies, halts them; one run at a time. */
+    @Test
+    @ResourceLock("collisionsim-emulated-flights")
+    void aBatteryFliesEachRunInTheVmsOneAtATime() throws Exception {
+        vm.folder(1, "shutoff");
+        vm.folder(2, "shutoff");
+        Path dir = tmp.resolve("scenarios");
+        Path scenario = Files.createDirectories(dir.resolve(SCENARIO.getFileName()));
+        for (String f : new String[] {"mission.kml", "speeds.txt"}) {
+            Files.copy(SCENARIO.resolve(f), scenario.resolve(f));
+        }
+        Path out = tmp.resolve("battery");
+        StringWriter err = new StringWriter();
+
+        int exit = Main.execute(new PrintWriter(new StringWriter()), new PrintWriter(err, true), "battery",
+                dir.toString(), "--backend", "vagrant", "--vm-dir", vm.fleet().toString(), "--vagrant-bin",
+                vm.vagrant.toString(), "--speedup", "15", "--broker-port", "0", "--out", out.toString());
+
+        assertThat(exit).as(err.toString()).isZero();
+        assertThat(Files.readAllLines(out.resolve("battery.log"))).hasSize(2)
+                .allSatisfy(line -> assertThat(line).contains("completed"));
+        assertThat(out.resolve("plan.json")).content().contains("\"vmDir\" : \"" + vm.fleet().toAbsolutePath());
+        for (int id = 1; id <= 2; id++) {
+            // booted and halted once per run, never two runs at once
+            assertThat(vm.calls(id)).containsExactly("status --machine-readable", "up --machine-readable",
+                    "status --machine-readable", "ssh-config", "halt --machine-readable",
+                    "status --machine-readable", "up --machine-readable", "status --machine-readable", "ssh-config",
+                    "halt --machine-readable");
+        }
+        assertThat(out.resolve("1-perpendicular/with-avoidance/vm-2.log")).content()
+                .contains("emulated ArduCopter, system id 2");
+        assertThat(vm.commands).hasSize(4);
+    }
+
+    @Test
+    void aBatteryOnVmsRefusesWhatTheFleetCannotDoBeforeWritingAnything() throws Exception {
+        vm.folder(1, "shutoff");
+        Path out = tmp.resolve("battery");
+        String[] base = {"battery", "missions/thesis", "--backend", "vagrant", "--vm-dir", vm.fleet().toString(),
+                "--vagrant-bin", vm.vagrant.toString(), "--out", out.toString()};
+        assertThat(refusal(base)).isEqualTo("collisionsim: " + vm.fleet()
+                + ": --vm-dir: holds 1 drone VM(s) (folders 1..1), the scenario flies 2");
+        assertThat(refusal(concat(base, "--jobs", "2")))
+                .isEqualTo("collisionsim: --jobs: a fleet of VMs flies one run at a time (--backend vagrant), got 2");
+        assertThat(refusal(concat(base, "--executor", "slurm"))).isEqualTo("collisionsim: --executor slurm: the "
+                + "drone VMs are this machine's; fly a vagrant battery with the local executor");
+        assertThat(out).doesNotExist();
+        assertThat(vm.calls(1)).isEmpty();
+    }
+
+    private static String[] concat(String[] a, String... b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
+    }
+
+    private static String refusal(String... args) {
+        StringWriter err = new StringWriter();
+        int exit = Main.execute(new PrintWriter(new StringWriter()), new PrintWriter(err, true), args);
+        assertThat(exit).isEqualTo(Main.EXIT_BAD_INPUT);
+        return err.toString().strip();
+    }
 }
