@@ -135,8 +135,9 @@ public final class Runner {
         EmulatorOptions emulator = EmulatorOptions.arduCopter357().withWind(spec.experiment().wind(),
                 spec.experiment().seed()).withGpsNoise(spec.experiment().gpsNoiseM());
         if (spec.experiment().gpsNoiseM() > 0 && !EmulatedBackend.NAME.equals(spec.backend())) {
+            // SITL 3.5.7's SIM_GPS_NOISE is a slow sine on the altitude only (docs/batteries.md)
             throw new InputException("--gps-noise: the built-in emulator's; a " + spec.backend()
-                    + " vehicle's GPS is its own");
+                    + " vehicle's GPS is its own (SITL 3.5.7 has no horizontal GPS noise)");
         }
         return switch (spec.backend()) {
             case EmulatedBackend.NAME -> spec.experiment().virtual()
