@@ -129,6 +129,10 @@ final class BenchCommand implements Runnable {
             }
             line(out, "CPU per drone", "%.3f %% of a core (process %.0f %%)", r.cpuPercentPerDrone(),
                     r.processCpuPercent());
+            if (sitl) {
+                line(out, "SITL CPU per drone", "%.3f %% of a core (all SITL processes %.0f %%)",
+                        r.vehiclesCpuPercentPerDrone(), r.vehiclesCpuPercent());
+            }
             line(out, "resident MB per drone", "%.2f (total RSS %.0f MB, JVM baseline %.0f MB)", r.rssMbPerDrone(),
                     r.rssBytes() / 1e6, r.rssBaselineBytes() / 1e6);
             line(out, "telemetry received", "%.0f messages/s", r.telemetryPerSecond());

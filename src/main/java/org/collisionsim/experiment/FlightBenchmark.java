@@ -75,14 +75,20 @@ public final class FlightBenchmark {
      * @param rssBytes            resident memory at the end of the window; -1 unknown
      * @param telemetryPerSecond  MAVLink frames the controller decoded per wall second
      * @param framesDropped       frames the controller dropped in the window (bad, unroutable, unsendable)
+     * @param vehiclesCpuPercent  SITL: CPU of the vehicles' processes in the window, percent of one core (NaN on the
+     *                            emulator, which runs in this process)
      */
     public record Result(int drones, ClockMode clock, double speedup, String outcome, String abortReason, double windowSimS,
                          double windowWallS, double realTimeRatio, double emulatorRatio, double emulatorBusyPercent,
                          double processCpuPercent, long rssBaselineBytes, long rssBytes, double telemetryPerSecond,
-                         long framesDropped) {
+                         long framesDropped, double vehiclesCpuPercent) {
 
         public double cpuPercentPerDrone() {
             return processCpuPercent / drones;
+        }
+
+        public double vehiclesCpuPercentPerDrone() {
+            return vehiclesCpuPercent / drones;
         }
 
         public double rssMbPerDrone() {
@@ -203,7 +209,7 @@ public final class FlightBenchmark {
      * vehicles' mean clock rate so far (NaN on the emulator).
      */
     private record Sample(ProcessSample process, long simNanos, long positions, MavStats mav,
-                          EmulatorHost.LoopStats loop, double vehicleRate) {
+                          EmulatorHost.LoopStats loop, double vehicleRate, long vehiclesCpuNanos) {
     }
 
     /** Counts position reports per drone: each GLOBAL_POSITION_INT stamps the state with a new time. */
@@ -269,7 +275,8 @@ public final class FlightBenchmark {
 
         private Sample sample() {
             return new Sample(ProcessSample.now(), clock.nanos(), positions.sum(), controller.stats(),
-                    host == null ? null : host.loopStats(), vehicles == null ? Double.NaN : meanVehicleClockRate());
+                    host == null ? null : host.loopStats(), vehicles == null ? Double.NaN : meanVehicleClockRate(),
+                    vehicles == null ? 0 : ProcessSample.descendantsCpuNanos());
         }
 
         /** SITL: vehicle seconds per simulated second, averaged over the drones (what SITL delivered). */
@@ -283,7 +290,7 @@ public final class FlightBenchmark {
             Sample b = end.get();
             if (a == null || b == null) {
                 return new Result(drones, FlightBenchmark.this.clock, speedup, run.outcome(), run.abortReason(), 0, 0, Double.NaN, Double.NaN,
-                        Double.NaN, Double.NaN, rssBaseline, ProcessSample.currentRssBytes(), Double.NaN, 0);
+                        Double.NaN, Double.NaN, rssBaseline, ProcessSample.currentRssBytes(), Double.NaN, 0, Double.NaN);
             }
             double simS = (b.simNanos - a.simNanos) / 1e9;
             double wallS = (b.process.wallNanos() - a.process.wallNanos()) / 1e9;
@@ -294,7 +301,8 @@ public final class FlightBenchmark {
                     : 100.0 * (b.loop.busyWallNanos() - a.loop.busyWallNanos()) / 1e9 / wallS;
             return new Result(drones, FlightBenchmark.this.clock, host == null ? simS / wallS : speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
                     busy, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),
-                    (b.mav.received() - a.mav.received()) / wallS, b.mav.dropped() - a.mav.dropped());
+                    (b.mav.received() - a.mav.received()) / wallS, b.mav.dropped() - a.mav.dropped(),
+                    vehicles == null ? Double.NaN : 100.0 * (b.vehiclesCpuNanos - a.vehiclesCpuNanos) / 1e9 / wallS);
         }
     }
 }

@@ -25,6 +25,12 @@ public record ProcessSample(long wallNanos, long cpuNanos, long rssBytes) {
         return wall <= 0 ? 0 : 100.0 * (cpuNanos - before.cpuNanos) / wall;
     }
 
+    /** CPU time of this process's children and their children so far (the SITL processes), those alive now. */
+    static long descendantsCpuNanos() {
+        return ProcessHandle.current().descendants()
+                .mapToLong(h -> h.info().totalCpuDuration().map(java.time.Duration::toNanos).orElse(0L)).sum();
+    }
+
     static long currentRssBytes() {
         try {
             for (String line : Files.readAllLines(STATUS)) {

@@ -3,6 +3,7 @@ package org.collisionsim.mavlink;
 import io.dronefleet.mavlink.MavlinkMessage;
 import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
+import io.dronefleet.mavlink.common.MavDataStream;
 import io.dronefleet.mavlink.common.MavParamType;
 import io.dronefleet.mavlink.common.MissionAck;
 import io.dronefleet.mavlink.common.MissionClearAll;
@@ -18,6 +19,7 @@ import io.dronefleet.mavlink.minimal.Heartbeat;
 import io.dronefleet.mavlink.minimal.MavAutopilot;
 import io.dronefleet.mavlink.minimal.MavState;
 import io.dronefleet.mavlink.minimal.MavType;
+import io.dronefleet.mavlink.util.EnumValue;
 import java.util.List;
 import java.util.Queue;
 import java.util.concurrent.CompletableFuture;
@@ -38,7 +40,10 @@ import org.collisionsim.mission.MissionItem;
  */
 public final class Drone {
 
-    private static final int STREAM_ALL = 0;
+    /** MISSION_CURRENT: confirms a current-waypoint change (3.5 also sends one at once when it changes). */
+    private static final int STATUS_RATE_HZ = 2;
+    /** EKF_STATUS_REPORT: only read to know when the drone can arm. */
+    private static final int EKF_RATE_HZ = 1;
     private static final int EKF_POS_HORIZ_ABS = 16;
     private static final int EKF_CONST_POS_MODE = 128;
     private static final int MODE_FLAG_SAFETY_ARMED = 128;
@@ -447,13 +452,24 @@ public final class Drone {
         o.future.complete(o.failure(CommandResult.DENIED));
     }
 
+    /**
+     * Only the streams the run reads (3.5.7 has no SET_MESSAGE_INTERVAL): POSITION (GLOBAL_POSITION_INT) at the
+     * configured rate, EXTENDED_STATUS (MISSION_CURRENT) and EXTRA3 (EKF_STATUS_REPORT) slower. Asking for ALL at
+     * 10 Hz made SITL send about 260 frames a second per drone, most of them never read (docs/sitl.md).
+     */
     private void requestStreams() {
         streamRequestNanos = clock.nanos();
+        requestStream(MavDataStream.MAV_DATA_STREAM_POSITION, config.streamRateHz());
+        requestStream(MavDataStream.MAV_DATA_STREAM_EXTENDED_STATUS, STATUS_RATE_HZ);
+        requestStream(MavDataStream.MAV_DATA_STREAM_EXTRA3, EKF_RATE_HZ);
+    }
+
+    private void requestStream(MavDataStream stream, int rateHz) {
         link.send(RequestDataStream.builder()
                 .targetSystem(targetSystem)
                 .targetComponent(targetComponent)
-                .reqStreamId(STREAM_ALL)
-                .reqMessageRate(config.streamRateHz())
+                .reqStreamId(EnumValue.of(stream).value())
+                .reqMessageRate(rateHz)
                 .startStop(1)
                 .build());
     }
