@@ -2,13 +2,18 @@ package org.collisionsim.mavlink;
 
 import io.dronefleet.mavlink.MavlinkMessage;
 import io.dronefleet.mavlink.ardupilotmega.EkfStatusReport;
+import io.dronefleet.mavlink.common.CommandAck;
 import io.dronefleet.mavlink.common.GlobalPositionInt;
 import io.dronefleet.mavlink.common.MavDataStream;
 import io.dronefleet.mavlink.common.MavParamType;
 import io.dronefleet.mavlink.common.MissionAck;
 import io.dronefleet.mavlink.common.MissionClearAll;
+import io.dronefleet.mavlink.common.MissionCount;
 import io.dronefleet.mavlink.common.MissionCurrent;
+import io.dronefleet.mavlink.common.MissionItemInt;
 import io.dronefleet.mavlink.common.MissionItemReached;
+import io.dronefleet.mavlink.common.MissionRequest;
+import io.dronefleet.mavlink.common.MissionRequestInt;
 import io.dronefleet.mavlink.common.MissionSetCurrent;
 import io.dronefleet.mavlink.common.ParamSet;
 import io.dronefleet.mavlink.common.ParamValue;
@@ -22,12 +27,14 @@ import io.dronefleet.mavlink.minimal.MavType;
 import io.dronefleet.mavlink.util.EnumValue;
 import java.util.List;
 import java.util.Queue;
+import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import java.util.function.Function;
+import java.util.function.IntPredicate;
 import java.util.function.Supplier;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.GeoPoint;
@@ -40,6 +47,11 @@ import org.collisionsim.mission.MissionItem;
  */
 public final class Drone {
 
+    /** Every message the drone and its orders read; the codec skips the rest of the telemetry undecoded. */
+    private static final IntPredicate READS = MavCodec.ids(Set.of(Heartbeat.class, GlobalPositionInt.class,
+            EkfStatusReport.class, MissionCurrent.class, MissionItemReached.class, Statustext.class, CommandAck.class,
+            ParamValue.class, MissionAck.class, MissionCount.class, io.dronefleet.mavlink.common.MissionItem.class,
+            MissionItemInt.class, MissionRequest.class, MissionRequestInt.class));
     /** MISSION_CURRENT: confirms a current-waypoint change (3.5 also sends one at once when it changes). */
     private static final int STATUS_RATE_HZ = 2;
     /** EKF_STATUS_REPORT: only read to know when the drone can arm. */
@@ -62,7 +74,7 @@ public final class Drone {
     private final MavControllerConfig config;
     private final Consumer<byte[]> transport;
     private final MavCodec codec = new MavCodec(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID,
-            MavCodec.Version.V1);
+            MavCodec.Version.V1, READS);
     private final CommandTracker tracker;
     private final Queue<Order<?>> requested = new ConcurrentLinkedQueue<>();
     private final List<DroneListener> listeners = new CopyOnWriteArrayList<>();

@@ -3,7 +3,10 @@ package org.collisionsim.mavlink;
 import io.dronefleet.mavlink.Mavlink2Message;
 import io.dronefleet.mavlink.MavlinkConnection;
 import io.dronefleet.mavlink.MavlinkMessage;
+import io.dronefleet.mavlink.MavlinkDialect;
+import io.dronefleet.mavlink.annotations.MavlinkMessageInfo;
 import io.dronefleet.mavlink.ardupilotmega.ArdupilotmegaDialect;
+import io.dronefleet.mavlink.protocol.MavlinkPacket;
 import java.io.ByteArrayOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
@@ -11,7 +14,13 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.function.IntPredicate;
+import java.util.stream.Collectors;
 
 /**
  * One link's MAVLink codec, used by both ends (controller and emulator): bytes in, messages out, and back.
@@ -30,8 +39,13 @@ public final class MavCodec {
     public static final int GCS_SYSTEM_ID = 255;
     public static final int GCS_COMPONENT_ID = 190;
 
+    private static final MavlinkDialect DIALECT = new ArdupilotmegaDialect();
+
     private final int systemId;
     private final int componentId;
+    private final IntPredicate reads;
+    /** CRC_EXTRA by message id, -1 for an id the dialect does not know. */
+    private final Map<Integer, Integer> crcExtra = new HashMap<>();
     private final FrameSplitter splitter = new FrameSplitter(this::decodeFrame);
     private final FrameInput input = new FrameInput();
     private final ByteArrayOutputStream output = new ByteArrayOutputStream(FrameSplitter.MAX_FRAME_LENGTH);
@@ -47,9 +61,28 @@ public final class MavCodec {
     private volatile long sent;
 
     public MavCodec(int systemId, int componentId, Version untilPeerHeard) {
+        this(systemId, componentId, untilPeerHeard, id -> true);
+    }
+
+    /**
+     * As above, decoding only the messages this end reads: a frame of another message whose checksum is right is
+     * counted as received and not decoded (decoding a payload is most of the controller's CPU, and SITL's streams
+     * carry many messages the controller never reads); one whose checksum is wrong is rejected as before.
+     *
+     * @param reads MAVLink message ids to decode
+     */
+    public MavCodec(int systemId, int componentId, Version untilPeerHeard, IntPredicate reads) {
         this.systemId = systemId;
         this.componentId = componentId;
         this.sendV2 = untilPeerHeard == Version.V2;
+        this.reads = reads;
+    }
+
+    /** The message ids of these dronefleet payload classes (for {@code reads}). */
+    public static IntPredicate ids(Set<Class<?>> payloads) {
+        Set<Integer> ids = payloads.stream().map(c -> c.getAnnotation(MavlinkMessageInfo.class).id())
+                .collect(Collectors.toUnmodifiableSet());
+        return ids::contains;
     }
 
     /** Adds received bytes (a TCP read or a datagram) and returns the messages they complete, in order. */
@@ -92,6 +125,14 @@ public final class MavCodec {
     }
 
     private boolean decodeFrame(byte[] buf, int off, int length) {
+        boolean v2 = (buf[off] & 0xFF) != FrameSplitter.STX_V1;
+        int id = v2 ? (buf[off + 7] & 0xFF) | (buf[off + 8] & 0xFF) << 8 | (buf[off + 9] & 0xFF) << 16
+                : buf[off + 5] & 0xFF;
+        if (!reads.test(id) && checksumRight(buf, off, length, id, v2)) {
+            received++;
+            sendV2 = v2;
+            return true;
+        }
         input.set(buf, off, length);
         MavlinkMessage<?> message;
         try {
@@ -129,9 +170,23 @@ public final class MavCodec {
                 && message.getOriginComponentId() == (buf[header + 2] & 0xFF);
     }
 
+    /** The frame's CRC against its message's CRC_EXTRA (dronefleet's); false for a message the dialect lacks. */
+    private boolean checksumRight(byte[] buf, int off, int length, int id, boolean v2) {
+        Integer extra = crcExtra.computeIfAbsent(id, k -> {
+            Class<?> payload = DIALECT.resolve(k);
+            return payload == null ? -1 : payload.getAnnotation(MavlinkMessageInfo.class).crc();
+        });
+        if (extra < 0) {
+            return false;
+        }
+        byte[] frame = Arrays.copyOfRange(buf, off, off + length);
+        MavlinkPacket packet = v2 ? MavlinkPacket.fromV2Bytes(frame) : MavlinkPacket.fromV1Bytes(frame);
+        return packet != null && packet.validateCrc(extra);
+    }
+
     private MavlinkConnection newReader() {
         return CachedPayloadCodec.install(MavlinkConnection.builder(input, OutputStream.nullOutputStream())
-                .defaultDialect(new ArdupilotmegaDialect())
+                .defaultDialect(DIALECT)
                 .build());
     }
 

@@ -148,4 +148,22 @@ class MavCodecTest {
         codec.decode(v1, 0, v1.length);
         assertThat(codec.encode(PARAM)[0] & 0xFF).isEqualTo(0xFE);
     }
+
+    @Test
+    void framesOfMessagesNotReadAreCountedNotDecodedAndABadChecksumIsStillRejected() {
+        for (MavCodec.Version version : MavCodec.Version.values()) {
+            MavCodec reader = new MavCodec(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID, MavCodec.Version.V1,
+                    MavCodec.ids(java.util.Set.of(HEARTBEAT.getClass(), POSITION.getClass())));
+            byte[] ekf = frames(version, EKF);
+            byte[] corrupt = ekf.clone();
+            corrupt[corrupt.length - 3] ^= 0x40; // a payload byte: the checksum no longer matches
+
+            List<MavlinkMessage<?>> got = reader.decode(concat(frames(version, HEARTBEAT), ekf, corrupt,
+                    frames(version, POSITION)), 0, ekf.length * 2 + frames(version, HEARTBEAT, POSITION).length);
+
+            assertThat(payloads(got)).as(version.name()).containsExactly(HEARTBEAT, POSITION);
+            assertThat(reader.received()).as(version.name()).isEqualTo(3);
+            assertThat(reader.dropped()).as(version.name()).isEqualTo(1);
+        }
+    }
 }
