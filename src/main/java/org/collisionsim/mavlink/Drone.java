@@ -52,8 +52,6 @@ public final class Drone {
             EkfStatusReport.class, MissionCurrent.class, MissionItemReached.class, Statustext.class, CommandAck.class,
             ParamValue.class, MissionAck.class, MissionCount.class, io.dronefleet.mavlink.common.MissionItem.class,
             MissionItemInt.class, MissionRequest.class, MissionRequestInt.class));
-    /** MISSION_CURRENT: confirms a current-waypoint change (3.5 also sends one at once when it changes). */
-    private static final int STATUS_RATE_HZ = 2;
     /** EKF_STATUS_REPORT: only read to know when the drone can arm. */
     private static final int EKF_RATE_HZ = 1;
     private static final int EKF_POS_HORIZ_ABS = 16;
@@ -465,14 +463,15 @@ public final class Drone {
     }
 
     /**
-     * Only the streams the run reads (3.5.7 has no SET_MESSAGE_INTERVAL): POSITION (GLOBAL_POSITION_INT) at the
-     * configured rate, EXTENDED_STATUS (MISSION_CURRENT) and EXTRA3 (EKF_STATUS_REPORT) slower. Asking for ALL at
-     * 10 Hz made SITL send about 260 frames a second per drone, most of them never read (docs/sitl.md).
+     * Only the streams the run reads (3.5.7 has no SET_MESSAGE_INTERVAL): POSITION (GLOBAL_POSITION_INT) and
+     * EXTENDED_STATUS (MISSION_CURRENT, which alone tells the protocol that a drone has turned onto its next leg)
+     * at the configured rate, EXTRA3 (EKF_STATUS_REPORT) slowly. Asking for ALL at 10 Hz made SITL send about 250
+     * frames a second per drone, most of them never read (docs/sitl.md).
      */
     private void requestStreams() {
         streamRequestNanos = clock.nanos();
         requestStream(MavDataStream.MAV_DATA_STREAM_POSITION, config.streamRateHz());
-        requestStream(MavDataStream.MAV_DATA_STREAM_EXTENDED_STATUS, STATUS_RATE_HZ);
+        requestStream(MavDataStream.MAV_DATA_STREAM_EXTENDED_STATUS, config.streamRateHz());
         requestStream(MavDataStream.MAV_DATA_STREAM_EXTRA3, EKF_RATE_HZ);
     }
 

@@ -37,7 +37,7 @@ class DroneStreamsTest {
                 .collect(Collectors.toMap(RequestDataStream::reqStreamId, RequestDataStream::reqMessageRate));
         assertThat(ratesByStream).containsOnly(
                 Map.entry(id(MavDataStream.MAV_DATA_STREAM_POSITION), 10),
-                Map.entry(id(MavDataStream.MAV_DATA_STREAM_EXTENDED_STATUS), 2),
+                Map.entry(id(MavDataStream.MAV_DATA_STREAM_EXTENDED_STATUS), 10),
                 Map.entry(id(MavDataStream.MAV_DATA_STREAM_EXTRA3), 1));
     }
 
