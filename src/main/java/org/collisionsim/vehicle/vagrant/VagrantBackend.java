@@ -150,6 +150,12 @@ public final class VagrantBackend implements VehicleBackend {
         return NAME;
     }
 
+    /** SITL in a VM runs at whatever speed the guest allows (under TCG far below the speed-up), on its own clock. */
+    @Override
+    public boolean ownClock() {
+        return true;
+    }
+
     /** The vehicle of VM folder {@code droneId}; drone ids are 1..the number of VMs booted. */
     @Override
     public Vehicle create(int droneId, GeoPoint home, double headingDeg, InetSocketAddress controllerUdp) {

@@ -91,6 +91,8 @@ class VagrantFlightTest {
                 "status --machine-readable", "ssh-config", "halt --machine-readable");
         assertThat(vm.calls(2)).containsExactly("status --machine-readable", "halt --machine-readable",
                 "up --machine-readable", "status --machine-readable", "ssh-config", "halt --machine-readable");
+        // times read from the vehicles' own clocks, as on SITL: a VM may lag far behind the speed-up
+        assertThat(result.configuration().get("vehicleClockRateDuringTest")).matches("1:[0-9.]+,2:[0-9.]+");
         assertThat(vm.state(1)).isEqualTo("shutoff");
         assertThat(vm.state(2)).isEqualTo("shutoff");
         assertThat(vm.commands).hasSize(2).allSatisfy(c -> assertThat(c).startsWith("sim_vehicle.py -v ArduCopter -l ")

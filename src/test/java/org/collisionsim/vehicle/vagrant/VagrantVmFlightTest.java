@@ -17,6 +17,7 @@ import org.collisionsim.link.LinkModels;
 import org.collisionsim.mission.ScenarioLoader;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.report.SummaryText;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -63,6 +64,7 @@ class VagrantVmFlightTest {
             }
         });
 
+        System.out.print(SummaryText.format(result)); // the figures docs/vagrant.md gives
         assertThat(result.outcome()).as("abort reason: %s", result.abortReason()).isEqualTo("completed");
         for (DroneResult d : result.drones()) {
             assertThat(d.landed()).as("drone %d landed", d.id()).isTrue();
