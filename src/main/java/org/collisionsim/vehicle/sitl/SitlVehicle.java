@@ -164,6 +164,8 @@ public final class SitlVehicle implements Vehicle {
         command.add(homeArg);
         command.add("--model");
         command.add("+");
+        // No FlightGear view packets, one per physics frame: a third of an idle SITL's CPU (docs/sitl.md)
+        command.add("--disable-fgview");
         command.add("--speedup");
         command.add(plain(settings.speedup()));
         command.add("--defaults");

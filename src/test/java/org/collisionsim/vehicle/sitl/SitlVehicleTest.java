@@ -41,7 +41,7 @@ class SitlVehicleTest {
             List<String> args = Files.readAllLines(dir.resolve("args.txt"));
             String instance = args.get(2);
             assertThat(args).containsExactly("-S", "-I", instance, "--home", "39.48,-0.35,12.5,270", "--model", "+",
-                    "--speedup", "10", "--defaults", dir.resolve("defaults.parm").toString(), "-w");
+                    "--disable-fgview", "--speedup", "10", "--defaults", dir.resolve("defaults.parm").toString(), "-w");
             assertThat(Path.of(Files.readString(dir.resolve("cwd.txt")).strip())).isEqualTo(dir);
             assertThat(Files.readString(dir.resolve("defaults.parm"))).contains("FRAME_CLASS 1")
                     .endsWith("SYSID_THISMAV 3\n");
