@@ -3,7 +3,6 @@ package org.collisionsim.avoidance;
 import org.collisionsim.geo.UtmPoint;
 
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -12,8 +11,8 @@ import java.util.Optional;
 /**
  * The Broker's check for actual collisions (SPEC §8) on the drones' current positions (telemetry, not beacons):
  * a pair is a collision when closer than the collision distance horizontally and than the collision altitude
- * vertically. It also keeps the minimum 3D separation of every pair over the run, the figure that tells how
- * close a protocol let two drones come. Thread-safe.
+ * vertically. It also keeps the minimum 3D separation over the run, the figure that tells how close a protocol let
+ * two drones come. Thread-safe.
  */
 public final class CollisionCheck {
 
@@ -27,10 +26,8 @@ public final class CollisionCheck {
 
     private final double distanceM;
     private final double altitudeM;
-    /** A prime above any drone id (they are 16-bit on the wire): keys stay unique and spread over the buckets. */
-    private static final long PAIR_KEY_BASE = 1_000_003;
-
-    private final Map<Long, Separation> closest = new HashMap<>();
+    /** The closest any two drones came so far; null before two were seen together. */
+    private Separation closest;
     /** Each drone's position at the previous check. */
     private final Map<Integer, UtmPoint> previous = new HashMap<>();
 
@@ -71,13 +68,15 @@ public final class CollisionCheck {
                     out.add(new Collision(a, b, closestHorizontal.horizontalM(), Math.abs(closestHorizontal.dzM()),
                             nowNanos));
                 }
+                // a pair whose horizontal closest approach is no closer than the minimum so far cannot lower it
+                // (its 3D distance is never below its horizontal one): with N drones most of the N² pairs stop here
+                if (closest != null && closestHorizontal.horizontalM() >= closest.distance3dM()) {
+                    continue;
+                }
                 Approach closest3d = closest(a0, a1, b0, b1, true);
-                double d3 = Math.hypot(closest3d.horizontalM(), closest3d.dzM());
-                // not a << 32 | b: Long hashes that to a ^ b, and hundreds of drones overfill a few buckets
-                long key = (long) a * PAIR_KEY_BASE + b;
-                Separation before = closest.get(key);
-                if (before == null || d3 < before.distance3dM()) {
-                    closest.put(key, new Separation(a, b, d3, nowNanos));
+                double d3 = Math.sqrt(closest3d.horizontalM() * closest3d.horizontalM() + closest3d.dzM() * closest3d.dzM());
+                if (closest == null || d3 < closest.distance3dM()) {
+                    closest = new Separation(a, b, d3, nowNanos);
                 }
             }
         }
@@ -99,18 +98,14 @@ public final class CollisionCheck {
         double dz = (a1.altM() - b1.altM()) - rz;
         double dd = dx * dx + dy * dy + (withAltitude ? dz * dz : 0);
         double t = dd == 0 ? 1 : Math.max(0, Math.min(1, -(rx * dx + ry * dy + (withAltitude ? rz * dz : 0)) / dd));
-        return new Approach(Math.hypot(rx + t * dx, ry + t * dy), rz + t * dz);
-    }
-
-    /** The minimum separation of every pair seen together, ordered by drone ids. */
-    public synchronized List<Separation> minimumSeparations() {
-        List<Separation> out = new ArrayList<>(closest.values());
-        out.sort(Comparator.comparingInt(Separation::droneA).thenComparingInt(Separation::droneB));
-        return out;
+        double x = rx + t * dx;
+        double y = ry + t * dy;
+        // not Math.hypot: its overflow care costs several times a square root, at values far from overflowing
+        return new Approach(Math.sqrt(x * x + y * y), rz + t * dz);
     }
 
     /** The closest any two drones came over the run, if two were ever seen together. */
     public synchronized Optional<Separation> minimumSeparation() {
-        return closest.values().stream().min(Comparator.comparingDouble(Separation::distance3dM));
+        return Optional.ofNullable(closest);
     }
 }

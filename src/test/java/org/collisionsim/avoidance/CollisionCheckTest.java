@@ -38,17 +38,25 @@ class CollisionCheckTest {
     }
 
     @Test
-    void tracksTheMinimumSeparationPerPairAndOverall() {
+    void tracksTheMinimumSeparationOverall() {
         check.check(Map.of(1, at(0, 0, 20), 2, at(100, 0, 20), 3, at(0, 300, 20)), 1);
+        assertThat(check.minimumSeparation()).contains(new CollisionCheck.Separation(1, 2, 100, 1));
         check.check(Map.of(1, at(0, 0, 20), 2, at(30, 0, 20), 3, at(0, 300, 20)), 2);
         check.check(Map.of(1, at(0, 0, 20), 2, at(60, 0, 24)), 3);
 
-        assertThat(check.minimumSeparations())
-                .containsExactly(new CollisionCheck.Separation(1, 2, 30, 2), new CollisionCheck.Separation(1, 3, 300, 1),
-                        check.minimumSeparations().get(2));
-        assertThat(check.minimumSeparations().get(2).droneA()).isEqualTo(2);
-        assertThat(check.minimumSeparations().get(2).distance3dM()).isCloseTo(Math.hypot(30, 300), within(1e-9));
         assertThat(check.minimumSeparation()).contains(new CollisionCheck.Separation(1, 2, 30, 2));
+    }
+
+    @Test
+    void aPairCloseInAltitudeOnlyStillSetsTheMinimumIn3d() {
+        // 2 and 3 pass 1 m apart horizontally but 40 m apart vertically: 40.01 m in 3D, more than 1 and 2's 30 m
+        check.check(Map.of(1, at(0, 0, 20), 2, at(30, 0, 20), 3, at(31, 0, 60)), 1);
+        assertThat(check.minimumSeparation()).contains(new CollisionCheck.Separation(1, 2, 30, 1));
+        check.check(Map.of(1, at(0, 0, 20), 2, at(100, 0, 20), 3, at(101, 0, 30)), 2);
+        assertThat(check.minimumSeparation()).hasValueSatisfying(s -> {
+            assertThat(s.droneA()).isEqualTo(2);
+            assertThat(s.distance3dM()).isCloseTo(Math.sqrt(1 + 100), within(1e-9));
+        });
     }
 
     @Test
