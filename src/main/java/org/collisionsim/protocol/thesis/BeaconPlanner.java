@@ -66,7 +66,8 @@ public final class BeaconPlanner {
      * The points a beacon carries in a given phase: Go on please or slower than the minimum speed → the current
      * position only; Moving aside → from the current position to the safe point; Stand still → the current position
      * then the waypoints not yet passed; otherwise → predicted positions one hop apart along the remaining route
-     * at the current speed over the horizon, the first segment from the current position to the next waypoint.
+     * at the current speed over the horizon, the first segment from the current position to the next waypoint,
+     * and once the route ends its last waypoint (where the drone lands) for the rest of the horizon.
      * Stand still and Moving aside come before the speed test: a drone holding still must still show its route,
      * and one starting to move aside must show where it goes.
      */
@@ -98,7 +99,18 @@ public final class BeaconPlanner {
                     return out;
                 }
                 int horizonPoints = (int) (config.beaconHorizon().toNanos() / config.hop().toNanos());
-                return along(here, remaining, fix.speedMps() * hopSeconds(), Math.max(1, Math.min(max, horizonPoints)), out);
+                int n = Math.max(1, Math.min(max, horizonPoints));
+                along(here, remaining, fix.speedMps() * hopSeconds(), n, out);
+                // The mission ends with a landing at its last waypoint: the drone is there for the rest of the
+                // horizon. Without these points a drone arriving at that spot after the last timed point matched
+                // no time, and the landing drone was seen only once it had stopped (issue 8, sweep-d4-s002).
+                Beacon.BeaconPoint last = out.get(out.size() - 1);
+                if (!remaining.isEmpty() && last.equals(point(remaining.get(remaining.size() - 1)))) {
+                    while (out.size() < n) {
+                        out.add(last);
+                    }
+                }
+                return out;
         }
     }
 

@@ -49,6 +49,12 @@ public final class CollisionDetector {
     private final long overtakeCheckNanos;
     private final long relistenNanos;
     private final long deadlockNanos;
+    /**
+     * The longest a drone stays out of normal flight in one episode, however often it changed state or the drone it
+     * serves (each of which restarts G_timeout): rings of hovering drones handing each other on fired 0 and 1 for
+     * ever, 3 hours in 9 of the 504 runs of the sweep, and the test never ended.
+     */
+    private final long episodeNanos;
 
     private final EnumMap<ProtocolState, Long> stateTimes = new EnumMap<>(ProtocolState.class);
     private ProtocolState state = ProtocolState.NORMAL;
@@ -66,6 +72,8 @@ public final class CollisionDetector {
     /** The drone last solved with: the only one ignored until deafUntilNanos. */
     private int solvedId = -1;
     private UtmPoint stoppedDrone;
+    /** When the drone last left normal flight: the episode the bound of 2 × G_timeout applies to. */
+    private long leftNormalNanos;
 
     public CollisionDetector(int myId, ProtocolConfig config, AvoidanceActions actions) {
         this(myId, config, actions, new RiskCheck(config), new SafePoint(config.safeDistanceM()));
@@ -82,6 +90,7 @@ public final class CollisionDetector {
         this.overtakeCheckNanos = config.overtakeCheck().toNanos();
         this.relistenNanos = config.relistenAfterSolving().toNanos();
         this.deadlockNanos = config.deadlockTimeout().toNanos();
+        this.episodeNanos = 2 * deadlockNanos;
         for (ProtocolState s : ProtocolState.values()) {
             stateTimes.put(s, 0L);
         }
@@ -212,6 +221,9 @@ public final class CollisionDetector {
     }
 
     private void enterStandStill(long now, int otherId, boolean third, Transition t, List<Transition> fired) {
+        if (state == ProtocolState.NORMAL) {
+            leftNormalNanos = now;
+        }
         avoidingId = otherId;
         waitingForThird = third;
         waitDone = false;
@@ -226,7 +238,7 @@ public final class CollisionDetector {
             resumeIfClear(now, in, Transition.T2_OTHERS_GONE, fired);
             return;
         }
-        if (now - enteredNanos >= deadlockNanos) {
+        if (timedOut(now)) {
             land(now, Transition.T3_STAND_STILL_DEADLOCK, fired);
             return;
         }
@@ -284,16 +296,11 @@ public final class CollisionDetector {
             // Stopped for me or for a third drone alike: waiting until it stops for me could wait for ever
             // when it is held by others (a chain of waits among four drones).
             if (b.state() == ProtocolState.STAND_STILL && b.speedMps() < ARRIVAL_SPEED_MPS) {
-                List<UtmPoint> route = toUtm(b.points(), in.position());
-                if (!safePointFinder.isOnRoute(in.position(), route)) {
+                List<List<UtmPoint>> routes = routesToClear(in);
+                if (!safePointFinder.isOnAnyRoute(in.position(), routes)) {
                     enter(now, Transition.T5_GO_ON_PLEASE, fired);
                 } else {
-                    // No safe point found: keep standing still; the deadlock timeout ends it.
-                    safePointFinder.find(in.position(), route).ifPresent(p -> {
-                        safePoint = p;
-                        enter(now, Transition.T6_MOVE_ASIDE, fired);
-                        actions.moveTo(p);
-                    });
+                    moveAside(now, in, routes, fired);
                 }
             }
         } else if (b.state() == ProtocolState.GO_ON_PLEASE && isAvoidingMe(b)) {
@@ -309,13 +316,70 @@ public final class CollisionDetector {
         }
     }
 
+    /**
+     * The higher drones whose remaining routes I must stand clear of: the one I serve, if it holds still (its route
+     * then is the rest of its waypoints) or passes by (its predicted positions), and every other higher drone
+     * standing still for me, stopped, since I am in its way.
+     */
+    private List<List<UtmPoint>> routesToClear(DetectorInput in) {
+        List<List<UtmPoint>> routes = new ArrayList<>();
+        TimedBeacon served = in.neighbours().get(avoidingId);
+        if (served != null && avoidingId > myId && !served.beacon().points().isEmpty()) {
+            routes.add(toUtm(served.beacon().points(), in.position()));
+        }
+        for (int id : heard(in, avoidingId)) {
+            Beacon b = in.neighbours().get(id).beacon();
+            if (waitsForMeToMove(id, b)) {
+                routes.add(toUtm(b.points(), in.position()));
+            }
+        }
+        return routes;
+    }
+
+    /** A higher drone standing still for me, stopped: it waits for me to get off its route (6 or 5). */
+    private boolean waitsForMeToMove(int id, Beacon b) {
+        return id > myId && b.state() == ProtocolState.STAND_STILL && b.avoidingId() == myId
+                && b.speedMps() < ARRIVAL_SPEED_MPS && !b.points().isEmpty();
+    }
+
+    /**
+     * Transition 6 (also from go on please): to a point clear of every route at once, if one exists and the way there
+     * is clear of every other drone; else it stays and looks again next step (the deadlock timeout bounds it).
+     */
+    private void moveAside(long now, DetectorInput in, List<List<UtmPoint>> routes, List<Transition> fired) {
+        safePointFinder.findClearOfAll(in.position(), routes).ifPresent(p -> {
+            if (moveBlocker(in, p) < 0) {
+                safePoint = p;
+                enter(now, Transition.T6_MOVE_ASIDE, fired);
+                actions.moveTo(p);
+            }
+        });
+    }
+
+    /**
+     * The first drone (id order) near my way from here to {@code target}, but those whose routes I am leaving: a
+     * drone moving aside for one drone flew into a third hovering next to its safe point (sweep-d8-s032, 4.7 m).
+     */
+    private int moveBlocker(DetectorInput in, UtmPoint target) {
+        for (int id : heard(in, avoidingId)) {
+            Beacon b = in.neighbours().get(id).beacon();
+            if (!waitsForMeToMove(id, b) && riskCheck.blocksMove(in.position(), target, in.neighbours().get(id))) {
+                return id;
+            }
+        }
+        return -1;
+    }
+
     private void movingAside(long now, DetectorInput in, List<Transition> fired) {
         if (!in.neighbours().containsKey(avoidingId)) {
             resumeIfClear(now, in, Transition.T8_MOVING_ASIDE_OTHER_GONE, fired);
         } else if (in.position().horizontalDistanceM(safePoint) <= ARRIVAL_RADIUS_M
                 && in.speedMps() < ARRIVAL_SPEED_MPS) {
             enter(now, Transition.T9_SAFE_POINT_REACHED, fired);
-        } else if (now - enteredNanos >= deadlockNanos) {
+        } else if (moveBlocker(in, safePoint) >= 0) {
+            // A drone came near my way to the safe point: stop for it (0, or 1 if it is busy with a third).
+            serve(now, in, moveBlocker(in, safePoint), fired);
+        } else if (timedOut(now)) {
             land(now, Transition.T7_MOVING_ASIDE_DEADLOCK, fired);
         }
     }
@@ -331,9 +395,29 @@ public final class CollisionDetector {
         if (!isAvoidingMe(other.beacon()) && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
             return;
         }
-        if (state == ProtocolState.GO_ON_PLEASE && now - enteredNanos >= deadlockNanos) {
+        if (state == ProtocolState.GO_ON_PLEASE && otherWaitsForMeToMove(in)) {
+            // Clear of the route of the drone I yield to, I may still stand on the route of another higher drone that
+            // stands still for me: move off every such route at once, still yielding to the same drone (6, then 9).
+            List<List<UtmPoint>> routes = routesToClear(in);
+            if (safePointFinder.isOnAnyRoute(in.position(), routes)) {
+                moveAside(now, in, routes, fired);
+                if (state == ProtocolState.MOVING_ASIDE) {
+                    return;
+                }
+            }
+        }
+        if (state == ProtocolState.GO_ON_PLEASE && timedOut(now)) {
             land(now, Transition.T11_GO_ON_PLEASE_DEADLOCK, fired);
         }
+    }
+
+    private boolean otherWaitsForMeToMove(DetectorInput in) {
+        for (int id : heard(in, avoidingId)) {
+            if (waitsForMeToMove(id, in.neighbours().get(id).beacon())) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private void passingBy(long now, DetectorInput in, List<Transition> fired) {
@@ -355,6 +439,11 @@ public final class CollisionDetector {
         } else if (now - enteredNanos >= deadlockNanos) {
             backToNormal(now, Transition.T15_PASSING_TIMEOUT, fired);
         }
+    }
+
+    /** G_timeout spent in this state (or serving this drone), or the episode's bound spent out of normal flight. */
+    private boolean timedOut(long now) {
+        return now - enteredNanos >= deadlockNanos || now - leftNormalNanos >= episodeNanos;
     }
 
     private void backToNormal(long now, Transition t, List<Transition> fired) {

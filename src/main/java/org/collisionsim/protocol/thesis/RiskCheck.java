@@ -14,6 +14,12 @@ import org.collisionsim.geo.UtmPoint;
  * A stationary beacon (a single point, or a sender standing still / saying go on please, whose further points
  * are waypoints, not timed predictions) is reduced to its first point and has no time: the sender stays
  * there, so any time of the other drone matches it.
+ * <p>
+ * A drone <em>holding still in the protocol</em> (stand still or go on please, slower than 0.5 m/s) is a risk only
+ * within the safe distance of my path (the segments between my points), not the risk distance: it has promised to
+ * look before it moves again (docs/protocol.md, "More than two drones"), and passing at the safe distance is what
+ * the protocol does with a drone saying go on please. Held at the risk distance, hovering drones 8 to 20 m off each
+ * other's routes blocked each other in rings until the deadlock timeout.
  */
 public final class RiskCheck {
 
@@ -22,6 +28,7 @@ public final class RiskCheck {
     private final long riskTimeNanos;
     private final DoubleSupplier maxDistanceM;
     private final long hopNanos;
+    private final double safeDistanceSq;
 
     public RiskCheck(ProtocolConfig config) {
         this(config, config::maxDistanceToRiskM);
@@ -34,6 +41,7 @@ public final class RiskCheck {
         this.riskTimeNanos = config.riskTime().toNanos();
         this.maxDistanceM = maxDistanceM;
         this.hopNanos = config.hop().toNanos();
+        this.safeDistanceSq = config.safeDistanceM() * config.safeDistanceM();
         if (hopNanos <= 0) {
             throw new IllegalArgumentException("hop must be positive, got " + config.hop());
         }
@@ -45,12 +53,21 @@ public final class RiskCheck {
                 || b.state() == ProtocolState.GO_ON_PLEASE;
     }
 
+    /** True when the sender holds still in the protocol (stand still or go on please, and stopped). */
+    public static boolean isHolding(Beacon b) {
+        return (b.state() == ProtocolState.STAND_STILL || b.state() == ProtocolState.GO_ON_PLEASE)
+                && b.speedMps() < CollisionDetector.ARRIVAL_SPEED_MPS;
+    }
+
     /** Whether my beacon and the other's collide somewhere close enough to me to act now. */
     public boolean hasRisk(TimedBeacon own, TimedBeacon other, UtmPoint myPosition) {
         List<BeaconPoint> mine = own.beacon().points();
         List<BeaconPoint> theirs = other.beacon().points();
         if (mine.isEmpty() || theirs.isEmpty()) {
             return false;
+        }
+        if (isHolding(other.beacon())) {
+            return passesNear(mine, isStationary(own.beacon()) ? 1 : mine.size(), theirs.get(0), myPosition);
         }
         boolean ownStill = isStationary(own.beacon());
         boolean otherStill = isStationary(other.beacon());
@@ -88,6 +105,54 @@ public final class RiskCheck {
             }
         }
         return false;
+    }
+
+    /**
+     * Whether my path (the segments between my first {@code count} points, those within the maximum distance of me)
+     * passes nearer than the safe distance to a drone holding still at {@code q}.
+     */
+    private boolean passesNear(List<BeaconPoint> mine, int count, BeaconPoint q, UtmPoint me) {
+        double maxDistanceSq = sq(maxDistanceM.getAsDouble());
+        for (int i = 0; i < count; i++) {
+            BeaconPoint a = mine.get(i);
+            if (sq(a.x() - me.eastingM()) + sq(a.y() - me.northingM()) >= maxDistanceSq) {
+                continue;
+            }
+            BeaconPoint b = i + 1 < count ? mine.get(i + 1) : a;
+            if (Math.abs(a.z() - q.z()) < riskAltitudeM
+                    && distanceSqToSegment(q.x(), q.y(), a.x(), a.y(), b.x(), b.y()) < safeDistanceSq) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Whether the straight move from {@code from} to {@code to} (moving aside) comes near the other drone: within
+     * the safe distance of where it holds still, or within the risk distance of any of its predicted points,
+     * whatever their time (the move takes a few seconds, its timing is not known).
+     */
+    public boolean blocksMove(UtmPoint from, UtmPoint to, TimedBeacon other) {
+        List<BeaconPoint> theirs = other.beacon().points();
+        boolean holding = isHolding(other.beacon());
+        int count = holding || isStationary(other.beacon()) ? Math.min(1, theirs.size()) : theirs.size();
+        double limitSq = holding ? safeDistanceSq : riskDistanceSq;
+        for (int j = 0; j < count; j++) {
+            BeaconPoint q = theirs.get(j);
+            if (Math.abs(from.altM() - q.z()) < riskAltitudeM && distanceSqToSegment(q.x(), q.y(),
+                    from.eastingM(), from.northingM(), to.eastingM(), to.northingM()) < limitSq) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static double distanceSqToSegment(double px, double py, double ax, double ay, double bx, double by) {
+        double dx = bx - ax;
+        double dy = by - ay;
+        double len2 = dx * dx + dy * dy;
+        double s = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / len2));
+        return sq(px - (ax + s * dx)) + sq(py - (ay + s * dy));
     }
 
     private static double sq(double v) {

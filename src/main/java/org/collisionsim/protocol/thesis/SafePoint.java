@@ -49,7 +49,7 @@ public final class SafePoint {
 
     /** Whether P is nearer than the safe distance to any segment of the route (transitions 5 and 6). */
     public boolean isOnRoute(UtmPoint p, List<UtmPoint> route) {
-        return firstViolation(p.eastingM(), p.northingM(), withCorners(route)) >= 0;
+        return isOnAnyRoute(p, List.of(route));
     }
 
     /**
@@ -121,22 +121,34 @@ public final class SafePoint {
      * A point clear of every segment of the route, P itself if it already is, or empty if none was found within
      * the bounded number of moves (the caller then keeps standing still). Altitude and zone are P's.
      */
-    public Optional<UtmPoint> find(UtmPoint p, List<UtmPoint> original) {
-        List<UtmPoint> route = withCorners(original);
-        double[] start = outOfCorners(p.eastingM(), p.northingM(), original);
-        double x = start[0];
-        double y = start[1];
-        int rounds = ROUNDS_PER_SEGMENT * Math.max(1, route.size());
+    public Optional<UtmPoint> find(UtmPoint p, List<UtmPoint> route) {
+        return findClearOfAll(p, List.of(route));
+    }
+
+    /**
+     * A point clear of every segment of every route at once (a drone on the routes of several higher drones moves
+     * off all of them: moved off one only, it stayed in the way of the other), as {@link #find}.
+     */
+    public Optional<UtmPoint> findClearOfAll(UtmPoint p, List<List<UtmPoint>> routes) {
+        List<UtmPoint[]> segments = segments(routes);
+        double x = p.eastingM();
+        double y = p.northingM();
+        for (List<UtmPoint> original : routes) {
+            double[] start = outOfCorners(x, y, original);
+            x = start[0];
+            y = start[1];
+        }
+        int rounds = ROUNDS_PER_SEGMENT * Math.max(1, segments.size() + 1);
         for (int round = 0; round <= rounds; round++) {
-            int k = firstViolation(x, y, route);
+            int k = firstViolation(x, y, segments);
             if (k < 0) {
                 return Optional.of(new UtmPoint(x, y, p.altM(), p.zone(), p.south()));
             }
             if (round == rounds) {
                 break;
             }
-            UtmPoint a = route.get(k);
-            UtmPoint b = route.get(k + 1);
+            UtmPoint a = segments.get(k)[0];
+            UtmPoint b = segments.get(k)[1];
             double dx = b.eastingM() - a.eastingM();
             double dy = b.northingM() - a.northingM();
             double len2 = dx * dx + dy * dy;
@@ -162,18 +174,36 @@ public final class SafePoint {
         return Optional.empty();
     }
 
+    /** Whether P is nearer than the safe distance to any segment of any of the routes. */
+    public boolean isOnAnyRoute(UtmPoint p, List<List<UtmPoint>> routes) {
+        return firstViolation(p.eastingM(), p.northingM(), segments(routes)) >= 0;
+    }
+
+    /** The non-degenerate segments of the routes, corners' chords included. */
+    private List<UtmPoint[]> segments(List<List<UtmPoint>> routes) {
+        List<UtmPoint[]> out = new ArrayList<>();
+        for (List<UtmPoint> original : routes) {
+            List<UtmPoint> route = withCorners(original);
+            for (int k = 0; k + 1 < route.size(); k++) {
+                UtmPoint a = route.get(k);
+                UtmPoint b = route.get(k + 1);
+                if (a.horizontalDistanceM(b) * a.horizontalDistanceM(b) >= DEGENERATE_SQ) {
+                    out.add(new UtmPoint[] {a, b});
+                }
+            }
+        }
+        return out;
+    }
+
     /** Index of the first segment nearer than the safe distance to (x, y), or -1. */
-    private int firstViolation(double x, double y, List<UtmPoint> route) {
+    private int firstViolation(double x, double y, List<UtmPoint[]> segments) {
         double safeSq = safeDistanceM * safeDistanceM;
-        for (int k = 0; k + 1 < route.size(); k++) {
-            UtmPoint a = route.get(k);
-            UtmPoint b = route.get(k + 1);
+        for (int k = 0; k < segments.size(); k++) {
+            UtmPoint a = segments.get(k)[0];
+            UtmPoint b = segments.get(k)[1];
             double dx = b.eastingM() - a.eastingM();
             double dy = b.northingM() - a.northingM();
             double len2 = dx * dx + dy * dy;
-            if (len2 < DEGENERATE_SQ) {
-                continue;
-            }
             double s = clamp01(((x - a.eastingM()) * dx + (y - a.northingM()) * dy) / len2);
             double ex = x - (a.eastingM() + s * dx);
             double ey = y - (a.northingM() + s * dy);
