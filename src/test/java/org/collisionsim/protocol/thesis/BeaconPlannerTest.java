@@ -56,12 +56,15 @@ class BeaconPlannerTest {
     }
 
     @Test
-    void predictionTurnsAtWaypointsAndStopsAtTheLast() {
+    void predictionTurnsAtWaypointsAndStaysAtTheLastForTheRestOfTheHorizon() {
         source.remaining = List.of(at(12, 0, 20), at(12, 10, 30));
         List<Beacon.BeaconPoint> points = plan(ProtocolState.NORMAL, 10);
-        // 5 m steps: 5, 10 on the first leg; 3 m left over and 2 m on the second leg; then the last waypoint.
-        assertThat(points).containsExactly(wire(0, 0, 20), wire(5, 0, 20), wire(10, 0, 20), wire(12, 3, 23),
-                wire(12, 8, 28), wire(12, 10, 30));
+        // 5 m steps: 5, 10 on the first leg; 3 m left over and 2 m on the second leg; then the last waypoint, where
+        // the drone lands: it is there until the end of the horizon (25 s, 50 points).
+        assertThat(points.subList(0, 6)).containsExactly(wire(0, 0, 20), wire(5, 0, 20), wire(10, 0, 20),
+                wire(12, 3, 23), wire(12, 8, 28), wire(12, 10, 30));
+        assertThat(points).hasSize(50);
+        assertThat(points.subList(6, 50)).containsOnly(wire(12, 10, 30));
     }
 
     @Test

@@ -152,7 +152,7 @@ class CollisionDetectorTest {
     void t2TheAwaitedDroneBackToNormalAndNoRiskLetsMeResume() {
         t1ADroneBusyWithAThirdMakesMeWait();
         after(2);
-        Beacon stillBusyInMyWay = holding(3, GO_ON_PLEASE, 2, utm(15, 5));
+        Beacon stillBusyInMyWay = holding(3, GO_ON_PLEASE, 2, utm(5, 3)); // within the safe distance
         assertThat(stepStill(lower, ME, stillBusyInMyWay)).isEmpty();
         after(3);
         assertThat(stepStill(lower, ME, stillBusyInMyWay)).as("waited, but it is still busy in my way")
@@ -444,7 +444,7 @@ class CollisionDetectorTest {
     void t10NotWhileTheHigherDroneStillThreatensMe() {
         lowerSaysGoOnPlease();
         after(1);
-        Beacon stoppedForAThirdNextToMe = holding(2, STAND_STILL, 3, utm(10, 0), utm(-300, 0));
+        Beacon stoppedForAThirdNextToMe = holding(2, STAND_STILL, 3, utm(5, -3), utm(-300, 0));
         assertThat(stepStill(lower, SAFE, stoppedForAThirdNextToMe)).as("no longer avoiding me, still there")
                 .isEmpty();
         after(1);
@@ -518,7 +518,9 @@ class CollisionDetectorTest {
         stepStill(lower, ME, thirdMovingAside, fourthStillForMe);
         assertThat(lower.avoidingId()).as("no cycle: 4 waits for me, so I serve 4").isEqualTo(4);
         after(5);
-        assertThat(stepStill(lower, ME, thirdMovingAside, fourthStillForMe))
+        // the third has reached its safe point (moving toward my way to mine, it would keep me where I am)
+        Beacon thirdYielding = holding(3, GO_ON_PLEASE, 2, HIGHER_AT);
+        assertThat(stepStill(lower, ME, thirdYielding, fourthStillForMe))
                 .containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
         assertThat(lower.avoidingId()).isEqualTo(4);
     }
@@ -628,6 +630,61 @@ class CollisionDetectorTest {
     }
 
     @Test
+    void handedOnForEverTheDroneLandsAfterTwiceTheDeadlockTimeoutOutOfNormalFlight() {
+        // Drones 3 and 4, each busy with drone 2, take turns in my way every 60 s: every hand-on restarts G_timeout
+        // (120 s), so only the bound on one episode out of normal flight (240 s) ends it (a ring of 4 such drones
+        // hovered 3 hours in the sweep).
+        t1ADroneBusyWithAThirdMakesMeWait();
+        List<Transition> fired = List.of();
+        for (int k = 1; k <= 4 && fired.isEmpty(); k++) {
+            after(60);
+            boolean third = k % 2 == 0;
+            Beacon b3 = holding(3, STAND_STILL, 2, third ? utm(30, 3) : utm(30, 300), utm(30, 400));
+            Beacon b4 = holding(4, STAND_STILL, 2, third ? utm(30, 300) : utm(30, -3), utm(30, 400));
+            fired = stepStillResuming(lower, ME, flying(1, ME, 10, 0), b3, b4);
+            if (k < 4) {
+                assertThat(fired).as("hand-on %d", k).endsWith(T1_THIRD_DRONE);
+                fired = List.of();
+            }
+        }
+        assertThat(fired).as("240 s out of normal flight").containsExactly(T3_STAND_STILL_DEADLOCK);
+        assertThat(lower.state()).isEqualTo(EMERGENCY_LAND);
+    }
+
+    @Test
+    void movingAsideWaitsWhileAThirdDroneHoversNearTheSafePointAndStopsForOneComingNear() {
+        lowerStandsStill();
+        after(5);
+        Beacon hoveringAtTheSafePoint = holding(3, GO_ON_PLEASE, 4, utm(0, -12));
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, hoveringAtTheSafePoint))
+                .as("no move into a hovering drone").containsExactly(T4_STAND_STILL_WAITED);
+        assertThat(lower.state()).isEqualTo(STAND_STILL);
+        after(1);
+        Beacon gone = holding(3, GO_ON_PLEASE, 4, utm(0, -60));
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, gone)).containsExactly(T6_MOVE_ASIDE);
+        after(1);
+        Beacon comingAcross = flying(3, utm(-60, -6), 10, 0);
+        assertThat(step(lower, utm(0, -3), 2, flying(1, utm(0, -3), 0, -2), HIGHER_STILL_ON_MY_LINE, comingAcross))
+                .as("0 from moving aside").containsExactly(T0_RISK);
+        assertThat(lower.avoidingId()).isEqualTo(3);
+        assertThat(actions.orders).containsExactly("stop", "moveTo", "stop");
+    }
+
+    @Test
+    void yieldingToOneDroneIMoveOffTheRouteOfAnotherHigherDroneStandingStillForMe() {
+        lowerSaysGoOnPlease();
+        after(1);
+        // Drone 3 stands still for me: I am on its north-south route, still yielding to drone 2.
+        Beacon thirdWaitsForMe = holding(3, STAND_STILL, 1, utm(0, 60), utm(0, -300));
+        Beacon passing = Fixtures.beacon(2, PASSING_BY, 1, 10, 0, Fixtures.line(HIGHER_AT, -10, 0, 50));
+        assertThat(stepStill(lower, SAFE, passing, thirdWaitsForMe)).containsExactly(T6_MOVE_ASIDE);
+        assertThat(lower.avoidingId()).as("still yielding to 2").isEqualTo(2);
+        UtmPoint p = lower.safePoint().orElseThrow();
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(utm(0, 60), utm(0, -300)))).isFalse();
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-145, 0)))).as("nor onto 2's way").isFalse();
+    }
+
+    @Test
     void handedOnToAnotherDroneWhileStandingStillTheDeadlockTimeoutRestarts() {
         t1ADroneBusyWithAThirdMakesMeWait();
         Beacon busyInMyWay = holding(3, STAND_STILL, 2, utm(30, 3), utm(30, 300));
@@ -656,7 +713,8 @@ class CollisionDetectorTest {
     void theLowerYieldsToAHigherDroneStoppedForAThirdToo() {
         lowerStandsStill();
         after(5);
-        Beacon higherStillForAThird = holding(2, STAND_STILL, 3, HIGHER_AT, utm(-300, 0));
+        // 60 m ahead: a hovering drone is in my way once my path within the maximum distance comes near it
+        Beacon higherStillForAThird = holding(2, STAND_STILL, 3, utm(60, 0), utm(-300, 0));
         assertThat(stepStillResuming(lower, ME, flying(1, ME, 10, 0), higherStillForAThird))
                 .as("it hovers on my way").containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
         assertThat(lower.avoidingId()).isEqualTo(2);

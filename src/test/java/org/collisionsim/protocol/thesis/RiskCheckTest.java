@@ -89,4 +89,39 @@ class RiskCheckTest {
         TimedBeacon leaving = at(flying(2, utm(30, 0), 10, 0), NOW);
         assertThat(check.hasRisk(mine, leaving, me)).isFalse();
     }
+
+    @Test
+    void aDroneHoldingStillInTheProtocolIsARiskOnlyWithinTheSafeDistanceOfMyPath() {
+        // 10 m off my line: inside the risk distance (20 m), outside the safe distance (7.5 m)
+        TimedBeacon yieldingOff = at(holding(2, ProtocolState.GO_ON_PLEASE, 3, utm(42, 10)), NOW);
+        assertThat(check.hasRisk(eastbound, yieldingOff, me)).isFalse();
+        TimedBeacon yieldingOn = at(holding(2, ProtocolState.GO_ON_PLEASE, 3, utm(42, 6)), NOW);
+        assertThat(check.hasRisk(eastbound, yieldingOn, me)).isTrue();
+        // Between two of my points (40 and 45 east): the segment counts, not only the points.
+        TimedBeacon standingOn = at(holding(2, ProtocolState.STAND_STILL, 3, utm(42.5, 7), utm(42.5, 300)), NOW);
+        assertThat(check.hasRisk(eastbound, standingOn, me)).isTrue();
+    }
+
+    @Test
+    void aDroneStillBrakingOrSlowInNormalFlightKeepsTheRiskDistance() {
+        TimedBeacon braking = at(beacon(2, ProtocolState.STAND_STILL, 3, 2.0, 0,
+                java.util.List.of(Fixtures.point(utm(42, 10)))), NOW);
+        assertThat(check.hasRisk(eastbound, braking, me)).as("not stopped yet").isTrue();
+        TimedBeacon slowNormal = at(holding(2, ProtocolState.NORMAL, -1, utm(42, 10)), NOW);
+        assertThat(check.hasRisk(eastbound, slowNormal, me)).as("normal flight: it may move off").isTrue();
+    }
+
+    @Test
+    void aMoveAsideIsBlockedNearAHoveringDroneOrNearAnyPredictedPoint() {
+        UtmPoint safe = utm(0, -8);
+        TimedBeacon hoveringBeyond = at(holding(2, ProtocolState.GO_ON_PLEASE, 3, utm(0, -14)), NOW);
+        assertThat(check.blocksMove(me, safe, hoveringBeyond)).as("6 m from the safe point").isTrue();
+        TimedBeacon hoveringAside = at(holding(2, ProtocolState.GO_ON_PLEASE, 3, utm(12, -4)), NOW);
+        assertThat(check.blocksMove(me, safe, hoveringAside)).as("12 m from the way").isFalse();
+        // Whatever the time: it crosses the way 20 s from now.
+        TimedBeacon crossingLater = at(flying(2, utm(-200, -4), 10, 0), NOW);
+        assertThat(check.blocksMove(me, safe, crossingLater)).isTrue();
+        TimedBeacon farAway = at(flying(2, utm(-200, -60), 10, 0), NOW);
+        assertThat(check.blocksMove(me, safe, farAway)).isFalse();
+    }
 }

@@ -101,4 +101,16 @@ class SafePointTest {
     void aSinglePointRouteHasNoSegment() {
         assertThat(finder.isOnRoute(utm(0, 0), List.of(utm(0, 0)))).isFalse();
     }
+
+    @Test
+    void onTwoRoutesAtOnceThePointIsClearOfBoth() {
+        // A north-south route through me and an east-west one 2 m north of me: clear of both, not of one only.
+        List<UtmPoint> northSouth = List.of(utm(0, 100), utm(0, -100));
+        List<UtmPoint> eastWest = List.of(utm(-100, 4), utm(100, 4));
+        UtmPoint p = finder.findClearOfAll(utm(1, 2), List.of(northSouth, eastWest)).orElseThrow();
+        assertThat(finder.isOnRoute(p, northSouth)).isFalse();
+        assertThat(finder.isOnRoute(p, eastWest)).isFalse();
+        assertThat(finder.isOnAnyRoute(p, List.of(northSouth, eastWest))).isFalse();
+        assertThat(finder.isOnAnyRoute(utm(1, 2), List.of(northSouth, eastWest))).isTrue();
+    }
 }
