@@ -395,9 +395,12 @@ public final class CollisionDetector {
         if (!isAvoidingMe(other.beacon()) && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
             return;
         }
-        if (state == ProtocolState.GO_ON_PLEASE && otherWaitsForMeToMove(in)) {
+        if (state == ProtocolState.GO_ON_PLEASE && other.beacon().state() == ProtocolState.STAND_STILL
+                && otherWaitsForMeToMove(in)) {
             // Clear of the route of the drone I yield to, I may still stand on the route of another higher drone that
             // stands still for me: move off every such route at once, still yielding to the same drone (6, then 9).
+            // Not while the drone I yield to passes by: it does not watch me, and my way could cross its path (3 such
+            // moves collided in the sweep).
             List<List<UtmPoint>> routes = routesToClear(in);
             if (safePointFinder.isOnAnyRoute(in.position(), routes)) {
                 moveAside(now, in, routes, fired);
