@@ -29,7 +29,7 @@ class SwarmFlightTest {
     static Stream<Arguments> encounters() {
         // 5 drones, seed 1: it once ended in an emergency landing through a chain of waits (issue 8), before a wait
         // for a third ended as soon as the way is clear
-        // 4 drones, seed 2 collides (4.2 m) on virtual time: shipped as missions/multi/sweep-d4-s002, open (issue 8)
+        // 4 drones, seed 2 collided (4.2 m) on virtual time: shipped as missions/multi/sweep-d4-s002, flown below
         return Stream.of(Arguments.of(3, 1), Arguments.of(3, 2), Arguments.of(4, 1), Arguments.of(5, 1));
     }
 
@@ -46,10 +46,13 @@ class SwarmFlightTest {
     /*
      * 4-compass collided once on this unrestricted link (3 and 4 at 4.98 m, seed 7) through the resume race of issue
      * 8: a drone resumed without checking the way ahead. 5-random-s4 ended in two emergency landings (a chain of
-     * waits) on 802.11a.
+     * waits) on 802.11a. The sweep's (docs/validation.md): d4-s002 and d5-s002 collided at 4.2 m (a drone landing at
+     * its last waypoint predicted nothing beyond it), d8-s032 at 4.3 m (a drone moving aside into a hovering third),
+     * d6-s032 hovered for 3 hours (four drones handing each other on, each hand-on restarting G_timeout).
      */
     @ParameterizedTest
-    @ValueSource(strings = {"3-head-on-and-crossing", "4-compass", "5-random-s4"})
+    @ValueSource(strings = {"3-head-on-and-crossing", "4-compass", "5-random-s4", "sweep-d4-s002", "sweep-d5-s002",
+            "sweep-d8-s032", "sweep-d6-s032"})
     void aShippedSwarmScenarioEndsWithoutCollision(String name) throws Exception {
         flyWithoutCollision(Path.of("missions", "multi", name));
     }
