@@ -677,11 +677,14 @@ class CollisionDetectorTest {
         // Drone 3 stands still for me: I am on its north-south route, still yielding to drone 2.
         Beacon thirdWaitsForMe = holding(3, STAND_STILL, 1, utm(0, 60), utm(0, -300));
         Beacon passing = Fixtures.beacon(2, PASSING_BY, 1, 10, 0, Fixtures.line(HIGHER_AT, -10, 0, 50));
-        assertThat(stepStill(lower, SAFE, passing, thirdWaitsForMe)).containsExactly(T6_MOVE_ASIDE);
+        assertThat(stepStill(lower, SAFE, passing, thirdWaitsForMe))
+                .as("not while 2 passes by: it does not watch me").isEmpty();
+        after(1);
+        assertThat(stepStill(lower, SAFE, HIGHER_STILL_ON_MY_LINE, thirdWaitsForMe)).containsExactly(T6_MOVE_ASIDE);
         assertThat(lower.avoidingId()).as("still yielding to 2").isEqualTo(2);
         UtmPoint p = lower.safePoint().orElseThrow();
         assertThat(new SafePoint(7.5).isOnRoute(p, List.of(utm(0, 60), utm(0, -300)))).isFalse();
-        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-145, 0)))).as("nor onto 2's way").isFalse();
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-300, 0)))).as("nor onto 2's").isFalse();
     }
 
     @Test
