@@ -26,8 +26,10 @@ import org.collisionsim.geo.UtmPoint;
  * No resume without a look ahead: before every resume (2, 8, 10, 12, 13) the path the drone would fly is checked
  * against the newest beacon of every drone heard; a drone in the way keeps it hovering, serving that drone. A wait
  * for a drone that does not wait for me (normal, or busy with a third) ends as soon as the way is clear, so a
- * wait never hangs on the drones beyond the one in the way (chains of waits).
- * The deadlock timeout (G_timeout) counts from entering the current state.
+ * wait never hangs on the drones beyond the one in the way (chains of waits). A move aside clears the routes of every
+ * higher drone standing still for me, and its way there is checked against every other drone before and during it.
+ * The deadlock timeout (G_timeout) counts from entering the current state; one episode out of normal flight is
+ * bounded by twice that, however often the state or the drone served changed.
  * <p>
  * Thread-safe: the driver steps it while the beaconing thread reads its state.
  */
