@@ -345,16 +345,15 @@ public final class CollisionDetector {
     }
 
     /**
-     * Transition 6 (also from go on please): to a point clear of every route at once, if one exists and the way there
-     * is clear of every other drone; else it stays and looks again next step (the deadlock timeout bounds it).
+     * Transition 6 (also from go on please): to a point clear of every route at once whose way there is clear of every
+     * other drone, if there is one within the search; else it stays and looks again next step (the deadlock timeout
+     * bounds it).
      */
     private void moveAside(long now, DetectorInput in, List<List<UtmPoint>> routes, List<Transition> fired) {
-        safePointFinder.findClearOfAll(in.position(), routes).ifPresent(p -> {
-            if (moveBlocker(in, p) < 0) {
-                safePoint = p;
-                enter(now, Transition.T6_MOVE_ASIDE, fired);
-                actions.moveTo(p);
-            }
+        safePointFinder.findClearOfAll(in.position(), routes, p -> moveBlocker(in, p) < 0).ifPresent(p -> {
+            safePoint = p;
+            enter(now, Transition.T6_MOVE_ASIDE, fired);
+            actions.moveTo(p);
         });
     }
 

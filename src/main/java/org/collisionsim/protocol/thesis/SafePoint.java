@@ -3,6 +3,7 @@ package org.collisionsim.protocol.thesis;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import java.util.function.Predicate;
 import org.collisionsim.geo.UtmPoint;
 
 /**
@@ -23,6 +24,12 @@ public final class SafePoint {
     public static final double MARGIN_M = 0.5;
 
     private static final int ROUNDS_PER_SEGMENT = 3;
+    /** The fallback search: rings this far apart... */
+    static final double SEARCH_SPACING_M = 2.0;
+    /** ...this many of them (out to 40 m)... */
+    static final int SEARCH_RADII = 20;
+    /** ...a candidate every this many degrees. */
+    static final int SEARCH_STEP_DEG = 10;
     private static final double DEGENERATE_SQ = 1e-6;
 
     private final double safeDistanceM;
@@ -130,7 +137,38 @@ public final class SafePoint {
      * off all of them: moved off one only, it stayed in the way of the other), as {@link #find}.
      */
     public Optional<UtmPoint> findClearOfAll(UtmPoint p, List<List<UtmPoint>> routes) {
+        return pushedOff(p, routes, segments(routes));
+    }
+
+    /**
+     * A point clear of every route that {@code acceptable} accepts (the way there is clear of other drones): the
+     * point {@link #findClearOfAll} gives if it is accepted, else the nearest accepted one clear of every route on
+     * rings around P, 2 m apart out to {@link #SEARCH_RADII} rings, every {@link #SEARCH_STEP_DEG} degrees. Pushed
+     * off one segment at a time, a point between routes crossing at a narrow angle bounced between them, and the
+     * one side the push chooses could be blocked by a hovering third drone while the other side was free: the
+     * lower drone then stayed on the route and the higher one waited for it until the deadlock timeout.
+     */
+    public Optional<UtmPoint> findClearOfAll(UtmPoint p, List<List<UtmPoint>> routes, Predicate<UtmPoint> acceptable) {
         List<UtmPoint[]> segments = segments(routes);
+        Optional<UtmPoint> pushed = pushedOff(p, routes, segments);
+        if (pushed.isPresent() && acceptable.test(pushed.get())) {
+            return pushed;
+        }
+        for (int ring = 1; ring <= SEARCH_RADII; ring++) {
+            double r = ring * SEARCH_SPACING_M;
+            for (int deg = 0; deg < 360; deg += SEARCH_STEP_DEG) {
+                double x = p.eastingM() + r * Math.cos(Math.toRadians(deg));
+                double y = p.northingM() + r * Math.sin(Math.toRadians(deg));
+                UtmPoint q = new UtmPoint(x, y, p.altM(), p.zone(), p.south());
+                if (clearBy(x, y, segments, safeDistanceM + MARGIN_M) && acceptable.test(q)) {
+                    return Optional.of(q);
+                }
+            }
+        }
+        return Optional.empty();
+    }
+
+    private Optional<UtmPoint> pushedOff(UtmPoint p, List<List<UtmPoint>> routes, List<UtmPoint[]> segments) {
         double x = p.eastingM();
         double y = p.northingM();
         for (List<UtmPoint> original : routes) {
@@ -195,9 +233,17 @@ public final class SafePoint {
         return out;
     }
 
+    private boolean clearBy(double x, double y, List<UtmPoint[]> segments, double distanceM) {
+        return firstWithin(x, y, segments, distanceM) < 0;
+    }
+
     /** Index of the first segment nearer than the safe distance to (x, y), or -1. */
     private int firstViolation(double x, double y, List<UtmPoint[]> segments) {
-        double safeSq = safeDistanceM * safeDistanceM;
+        return firstWithin(x, y, segments, safeDistanceM);
+    }
+
+    private static int firstWithin(double x, double y, List<UtmPoint[]> segments, double distanceM) {
+        double safeSq = distanceM * distanceM;
         for (int k = 0; k < segments.size(); k++) {
             UtmPoint a = segments.get(k)[0];
             UtmPoint b = segments.get(k)[1];
