@@ -51,12 +51,6 @@ public final class CollisionDetector {
     private final long overtakeCheckNanos;
     private final long relistenNanos;
     private final long deadlockNanos;
-    /**
-     * The longest a drone stays out of normal flight in one episode, however often it changed state or the drone it
-     * serves (each of which restarts G_timeout): rings of hovering drones handing each other on fired 0 and 1 for
-     * ever, 3 hours in 9 of the 504 runs of the sweep, and the test never ended.
-     */
-    private final long episodeNanos;
 
     private final EnumMap<ProtocolState, Long> stateTimes = new EnumMap<>(ProtocolState.class);
     private ProtocolState state = ProtocolState.NORMAL;
@@ -76,6 +70,10 @@ public final class CollisionDetector {
     private UtmPoint stoppedDrone;
     /** When the drone last left normal flight: the episode the bound of 2 × G_timeout applies to. */
     private long leftNormalNanos;
+    /** The most drones heard at once since leaving normal flight: each may hold me for one encounter. */
+    private int episodeDrones;
+    /** In GO_ON_PLEASE: the drone I yield to was seen busy with another since it last avoided me. */
+    private boolean servedTurnedAway;
 
     public CollisionDetector(int myId, ProtocolConfig config, AvoidanceActions actions) {
         this(myId, config, actions, new RiskCheck(config), new SafePoint(config.safeDistanceM()));
@@ -92,7 +90,6 @@ public final class CollisionDetector {
         this.overtakeCheckNanos = config.overtakeCheck().toNanos();
         this.relistenNanos = config.relistenAfterSolving().toNanos();
         this.deadlockNanos = config.deadlockTimeout().toNanos();
-        this.episodeNanos = 2 * deadlockNanos;
         for (ProtocolState s : ProtocolState.values()) {
             stateTimes.put(s, 0L);
         }
@@ -110,6 +107,9 @@ public final class CollisionDetector {
         }
         stepped = true;
         lastStepNanos = nowNanos;
+        if (state != ProtocolState.NORMAL) {
+            episodeDrones = Math.max(episodeDrones, in.neighbours().size());
+        }
         List<Transition> fired = new ArrayList<>(2);
         switch (state) {
             case NORMAL -> normal(nowNanos, in, fired);
@@ -225,6 +225,7 @@ public final class CollisionDetector {
     private void enterStandStill(long now, int otherId, boolean third, Transition t, List<Transition> fired) {
         if (state == ProtocolState.NORMAL) {
             leftNormalNanos = now;
+            episodeDrones = 0;
         }
         avoidingId = otherId;
         waitingForThird = third;
@@ -391,9 +392,19 @@ public final class CollisionDetector {
             resumeIfClear(now, in, Transition.T12_GO_ON_PLEASE_OTHER_GONE, fired);
             return;
         }
+        boolean avoidingMe = isAvoidingMe(other.beacon());
+        if (!avoidingMe) {
+            servedTurnedAway = true;
+        } else if (servedTurnedAway) {
+            // It turned to a third drone, then back to me: a new encounter with it, so G_timeout restarts, as when a
+            // standing drone is handed on. A drone yielding to one passing in stages (stopped by a third each time)
+            // landed after 120 s though every stage progressed.
+            servedTurnedAway = false;
+            enteredNanos = now;
+        }
         // It was standing still or passing for me when I started yielding: no longer avoiding me = passed; unless
         // it is still in my way (it stopped for a third drone next to me, then flies on).
-        if (!isAvoidingMe(other.beacon()) && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
+        if (!avoidingMe && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
             return;
         }
         if (state == ProtocolState.GO_ON_PLEASE && other.beacon().state() == ProtocolState.STAND_STILL
@@ -445,9 +456,16 @@ public final class CollisionDetector {
         }
     }
 
-    /** G_timeout spent in this state (or serving this drone), or the episode's bound spent out of normal flight. */
+    /**
+     * G_timeout spent in this state (or serving this drone), or the episode's bound spent out of normal flight:
+     * G_timeout for each drone heard (each may hold me for one encounter, G_timeout bounding one), at least twice.
+     * Without it, rings of hovering drones handing each other on, each hand-on restarting G_timeout, hovered for ever:
+     * 3 hours in 9 of the 504 runs of the sweep, until the test's timeout. Twice G_timeout for everyone landed the
+     * lowest drones of 8-drone swarms, which yield to each of the others in turn.
+     */
     private boolean timedOut(long now) {
-        return now - enteredNanos >= deadlockNanos || now - leftNormalNanos >= episodeNanos;
+        return now - enteredNanos >= deadlockNanos
+                || now - leftNormalNanos >= Math.max(2, episodeDrones) * deadlockNanos;
     }
 
     private void backToNormal(long now, Transition t, List<Transition> fired) {
@@ -492,6 +510,7 @@ public final class CollisionDetector {
     private void enter(long now, Transition t, List<Transition> fired) {
         state = t.to();
         enteredNanos = now;
+        servedTurnedAway = false;
         if (state != ProtocolState.MOVING_ASIDE) {
             safePoint = null;
         }
