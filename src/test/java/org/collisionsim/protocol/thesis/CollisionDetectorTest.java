@@ -652,19 +652,22 @@ class CollisionDetectorTest {
     }
 
     @Test
-    void movingAsideWaitsWhileAThirdDroneHoversNearTheSafePointAndStopsForOneComingNear() {
+    void movingAsideAvoidsAThirdDroneHoveringNearTheSafePointAndStopsForOneComingNear() {
         lowerStandsStill();
         after(5);
-        Beacon hoveringAtTheSafePoint = holding(3, GO_ON_PLEASE, 4, utm(0, -12));
-        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, hoveringAtTheSafePoint))
-                .as("no move into a hovering drone").containsExactly(T4_STAND_STILL_WAITED);
-        assertThat(lower.state()).isEqualTo(STAND_STILL);
+        // Pushed off the east-west route I would go to SAFE (0, -8): drone 3 hovers 4 m beyond it.
+        UtmPoint third = utm(0, -12);
+        Beacon hoveringBeyondSafe = holding(3, GO_ON_PLEASE, 4, third);
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, hoveringBeyondSafe))
+                .containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
+        UtmPoint p = lower.safePoint().orElseThrow();
+        assertThat(p.horizontalDistanceM(SAFE)).as("not the pushed point").isGreaterThan(1);
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-300, 0)))).isFalse();
+        assertThat(new RiskCheck(SwarmSimulation.CONFIG).blocksMove(ME, p, at(hoveringBeyondSafe, clock.nanos())))
+                .as("the way there keeps the safe distance from drone 3").isFalse();
         after(1);
-        Beacon gone = holding(3, GO_ON_PLEASE, 4, utm(0, -60));
-        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, gone)).containsExactly(T6_MOVE_ASIDE);
-        after(1);
-        Beacon comingAcross = flying(3, utm(-60, -6), 10, 0);
-        assertThat(step(lower, utm(0, -3), 2, flying(1, utm(0, -3), 0, -2), HIGHER_STILL_ON_MY_LINE, comingAcross))
+        Beacon comingAcross = flying(3, utm(-60, p.northingM() - Fixtures.N0), 10, 0);
+        assertThat(step(lower, ME, 2, holding(1, MOVING_ASIDE, 2, ME), HIGHER_STILL_ON_MY_LINE, comingAcross))
                 .as("0 from moving aside").containsExactly(T0_RISK);
         assertThat(lower.avoidingId()).isEqualTo(3);
         assertThat(actions.orders).containsExactly("stop", "moveTo", "stop");
@@ -757,9 +760,15 @@ class CollisionDetectorTest {
     void noSafePointKeepsStandingStill() {
         lowerStandsStill();
         after(5);
-        // Its route goes out and back 10 m apart, with me in between: nowhere is 7.5 m from both.
-        Beacon corridor = holding(2, STAND_STILL, 1, utm(100, 5), utm(-100, 5), utm(-100, -5), utm(100, -5));
-        assertThat(stepStill(lower, ME, corridor)).containsExactly(T4_STAND_STILL_WAITED);
+        // Its route zigzags 10 m apart over 200 x 100 m around me (a survey): nowhere within the search (40 m) is
+        // 7.5 m from every leg.
+        List<UtmPoint> legs = new java.util.ArrayList<>(List.of(HIGHER_AT));
+        for (int k = -5; k <= 5; k++) {
+            legs.add(utm(k % 2 == 0 ? 100 : -100, 10 * k));
+            legs.add(utm(k % 2 == 0 ? -100 : 100, 10 * k));
+        }
+        Beacon survey = holding(2, STAND_STILL, 1, legs.toArray(UtmPoint[]::new));
+        assertThat(stepStill(lower, ME, survey)).containsExactly(T4_STAND_STILL_WAITED);
         assertThat(lower.state()).isEqualTo(STAND_STILL);
         assertThat(lower.safePoint()).isEmpty();
     }
