@@ -10,15 +10,14 @@ import org.junit.jupiter.api.Test;
 
 /**
  * Issue 8's property, in process: random encounters of 3 to 6 drones ({@link SwarmSimulation}), all crossing a 40 m
- * square around the origin at once, at 5 to 10 m/s from 150 to 300 m away, on random headings. None may collide.
- * Emergency landings are counted: docs/protocol.md names the case left (hovering drones blocking each other in a
- * ring), docs/validation.md the figures.
+ * square around the origin at once, at 5 to 10 m/s from 150 to 300 m away, on random headings. None may collide,
+ * and none may land: seeds 3 and 47 (6 drones) ended in a ring of hovering drones until the yielding drones moved off
+ * every route they block and hovering drones were kept at the safe distance (docs/protocol.md, "More than two
+ * drones"; docs/validation.md the figures).
  */
 class SwarmSweepTest {
 
     private static final int SEEDS = 100;
-    /** Known, docs/validation.md: seeds 3 and 47 (6 drones) end in a ring of hovering drones. */
-    private static final int EMERGENCY_RUNS_KNOWN = 2;
 
     @Test
     void randomEncountersOfThreeToSixDronesNeverCollide() {
@@ -35,7 +34,7 @@ class SwarmSweepTest {
             }
         }
         assertThat(collided).isEmpty();
-        assertThat(landed).hasSizeLessThanOrEqualTo(EMERGENCY_RUNS_KNOWN);
+        assertThat(landed).isEmpty();
     }
 
     private static SwarmSimulation encounter(int seed, int drones) {
