@@ -30,7 +30,10 @@ class SwarmFlightTest {
         // 5 drones, seed 1: it once ended in an emergency landing through a chain of waits (issue 8), before a wait
         // for a third ended as soon as the way is clear
         // 4 drones, seed 2 collided (4.2 m) on virtual time: shipped as missions/multi/sweep-d4-s002, flown below
-        return Stream.of(Arguments.of(3, 1), Arguments.of(3, 2), Arguments.of(4, 1), Arguments.of(5, 1));
+        // From the 504-encounter sweep (docs/validation.md): 5 drones seed 77 and 6 drones seed 38 landed 5 drones each
+        // (rings of hovering drones), 7 drones seed 2 and 8 drones seed 36 hovered until the 3-hour test timeout
+        return Stream.of(Arguments.of(3, 1), Arguments.of(3, 2), Arguments.of(4, 1), Arguments.of(5, 1),
+                Arguments.of(5, 77), Arguments.of(6, 38), Arguments.of(7, 2), Arguments.of(8, 36));
     }
 
     @ParameterizedTest(name = "{0} drones, seed {1}")
