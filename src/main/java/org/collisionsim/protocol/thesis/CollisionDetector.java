@@ -29,7 +29,8 @@ import org.collisionsim.geo.UtmPoint;
  * wait never hangs on the drones beyond the one in the way (chains of waits). A move aside clears the routes of every
  * higher drone standing still for me, and its way there is checked against every other drone before and during it.
  * The deadlock timeout (G_timeout) counts from entering the current state; one episode out of normal flight is
- * bounded by twice that, however often the state or the drone served changed.
+ * bounded by G_timeout per drone heard (at least twice G_timeout), however often the state or the drone served
+ * changed.
  * <p>
  * Thread-safe: the driver steps it while the beaconing thread reads its state.
  */
@@ -68,7 +69,7 @@ public final class CollisionDetector {
     /** The drone last solved with: the only one ignored until deafUntilNanos. */
     private int solvedId = -1;
     private UtmPoint stoppedDrone;
-    /** When the drone last left normal flight: the episode the bound of 2 × G_timeout applies to. */
+    /** When the drone last left normal flight: the start of the episode {@link #timedOut} bounds. */
     private long leftNormalNanos;
     /** The most drones heard at once since leaving normal flight: each may hold me for one encounter. */
     private int episodeDrones;
