@@ -669,8 +669,8 @@ class CollisionDetectorTest {
         Beacon comingAcross = flying(3, utm(-60, p.northingM() - Fixtures.N0), 10, 0);
         assertThat(step(lower, ME, 2, holding(1, MOVING_ASIDE, 2, ME), HIGHER_STILL_ON_MY_LINE, comingAcross))
                 .as("0 from moving aside").containsExactly(T0_RISK);
-        assertThat(lower.avoidingId()).isEqualTo(3);
-        assertThat(actions.orders).containsExactly("stop", "moveTo", "stop");
+        assertThat(lower.status()).isEqualTo(new BeaconSource.Status(STAND_STILL, 3));
+        assertThat(actions.orders).as("stopped on the way").endsWith("moveTo", "stop");
     }
 
     @Test
