@@ -26,8 +26,11 @@ import org.collisionsim.geo.UtmPoint;
  * No resume without a look ahead: before every resume (2, 8, 10, 12, 13) the path the drone would fly is checked
  * against the newest beacon of every drone heard; a drone in the way keeps it hovering, serving that drone. A wait
  * for a drone that does not wait for me (normal, or busy with a third) ends as soon as the way is clear, so a
- * wait never hangs on the drones beyond the one in the way (chains of waits).
- * The deadlock timeout (G_timeout) counts from entering the current state.
+ * wait never hangs on the drones beyond the one in the way (chains of waits). A move aside clears the routes of every
+ * higher drone standing still for me, and its way there is checked against every other drone before and during it.
+ * The deadlock timeout (G_timeout) counts from entering the current state; one episode out of normal flight is
+ * bounded by G_timeout per drone heard (at least twice G_timeout), however often the state or the drone served
+ * changed.
  * <p>
  * Thread-safe: the driver steps it while the beaconing thread reads its state.
  */
@@ -66,6 +69,12 @@ public final class CollisionDetector {
     /** The drone last solved with: the only one ignored until deafUntilNanos. */
     private int solvedId = -1;
     private UtmPoint stoppedDrone;
+    /** When the drone last left normal flight: the start of the episode {@link #timedOut} bounds. */
+    private long leftNormalNanos;
+    /** The most drones heard at once since leaving normal flight: each may hold me for one encounter. */
+    private int episodeDrones;
+    /** In GO_ON_PLEASE: the drone I yield to was seen busy with another since it last avoided me. */
+    private boolean servedTurnedAway;
 
     public CollisionDetector(int myId, ProtocolConfig config, AvoidanceActions actions) {
         this(myId, config, actions, new RiskCheck(config), new SafePoint(config.safeDistanceM()));
@@ -99,6 +108,9 @@ public final class CollisionDetector {
         }
         stepped = true;
         lastStepNanos = nowNanos;
+        if (state != ProtocolState.NORMAL) {
+            episodeDrones = Math.max(episodeDrones, in.neighbours().size());
+        }
         List<Transition> fired = new ArrayList<>(2);
         switch (state) {
             case NORMAL -> normal(nowNanos, in, fired);
@@ -212,6 +224,10 @@ public final class CollisionDetector {
     }
 
     private void enterStandStill(long now, int otherId, boolean third, Transition t, List<Transition> fired) {
+        if (state == ProtocolState.NORMAL) {
+            leftNormalNanos = now;
+            episodeDrones = 0;
+        }
         avoidingId = otherId;
         waitingForThird = third;
         waitDone = false;
@@ -226,7 +242,7 @@ public final class CollisionDetector {
             resumeIfClear(now, in, Transition.T2_OTHERS_GONE, fired);
             return;
         }
-        if (now - enteredNanos >= deadlockNanos) {
+        if (timedOut(now)) {
             land(now, Transition.T3_STAND_STILL_DEADLOCK, fired);
             return;
         }
@@ -284,16 +300,11 @@ public final class CollisionDetector {
             // Stopped for me or for a third drone alike: waiting until it stops for me could wait for ever
             // when it is held by others (a chain of waits among four drones).
             if (b.state() == ProtocolState.STAND_STILL && b.speedMps() < ARRIVAL_SPEED_MPS) {
-                List<UtmPoint> route = toUtm(b.points(), in.position());
-                if (!safePointFinder.isOnRoute(in.position(), route)) {
+                List<List<UtmPoint>> routes = routesToClear(in);
+                if (!safePointFinder.isOnAnyRoute(in.position(), routes)) {
                     enter(now, Transition.T5_GO_ON_PLEASE, fired);
                 } else {
-                    // No safe point found: keep standing still; the deadlock timeout ends it.
-                    safePointFinder.find(in.position(), route).ifPresent(p -> {
-                        safePoint = p;
-                        enter(now, Transition.T6_MOVE_ASIDE, fired);
-                        actions.moveTo(p);
-                    });
+                    moveAside(now, in, routes, fired);
                 }
             }
         } else if (b.state() == ProtocolState.GO_ON_PLEASE && isAvoidingMe(b)) {
@@ -309,13 +320,69 @@ public final class CollisionDetector {
         }
     }
 
+    /**
+     * The higher drones whose remaining routes I must stand clear of: the one I serve, if it holds still (its route
+     * then is the rest of its waypoints) or passes by (its predicted positions), and every other higher drone
+     * standing still for me, stopped, since I am in its way.
+     */
+    private List<List<UtmPoint>> routesToClear(DetectorInput in) {
+        List<List<UtmPoint>> routes = new ArrayList<>();
+        TimedBeacon served = in.neighbours().get(avoidingId);
+        if (served != null && avoidingId > myId && !served.beacon().points().isEmpty()) {
+            routes.add(toUtm(served.beacon().points(), in.position()));
+        }
+        for (int id : heard(in, avoidingId)) {
+            Beacon b = in.neighbours().get(id).beacon();
+            if (waitsForMeToMove(id, b)) {
+                routes.add(toUtm(b.points(), in.position()));
+            }
+        }
+        return routes;
+    }
+
+    /** A higher drone standing still for me, stopped: it waits for me to get off its route (6 or 5). */
+    private boolean waitsForMeToMove(int id, Beacon b) {
+        return id > myId && b.state() == ProtocolState.STAND_STILL && b.avoidingId() == myId
+                && b.speedMps() < ARRIVAL_SPEED_MPS && !b.points().isEmpty();
+    }
+
+    /**
+     * Transition 6 (also from go on please): to a point clear of every route at once whose way there is clear of every
+     * other drone, if there is one within the search; else it stays and looks again next step (the deadlock timeout
+     * bounds it).
+     */
+    private void moveAside(long now, DetectorInput in, List<List<UtmPoint>> routes, List<Transition> fired) {
+        safePointFinder.findClearOfAll(in.position(), routes, p -> moveBlocker(in, p) < 0).ifPresent(p -> {
+            safePoint = p;
+            enter(now, Transition.T6_MOVE_ASIDE, fired);
+            actions.moveTo(p);
+        });
+    }
+
+    /**
+     * The first drone (id order) near my way from here to {@code target}, but those whose routes I am leaving: a
+     * drone moving aside for one drone flew into a third hovering next to its safe point (sweep-d8-s032, 4.7 m).
+     */
+    private int moveBlocker(DetectorInput in, UtmPoint target) {
+        for (int id : heard(in, avoidingId)) {
+            Beacon b = in.neighbours().get(id).beacon();
+            if (!waitsForMeToMove(id, b) && riskCheck.blocksMove(in.position(), target, in.neighbours().get(id))) {
+                return id;
+            }
+        }
+        return -1;
+    }
+
     private void movingAside(long now, DetectorInput in, List<Transition> fired) {
         if (!in.neighbours().containsKey(avoidingId)) {
             resumeIfClear(now, in, Transition.T8_MOVING_ASIDE_OTHER_GONE, fired);
         } else if (in.position().horizontalDistanceM(safePoint) <= ARRIVAL_RADIUS_M
                 && in.speedMps() < ARRIVAL_SPEED_MPS) {
             enter(now, Transition.T9_SAFE_POINT_REACHED, fired);
-        } else if (now - enteredNanos >= deadlockNanos) {
+        } else if (moveBlocker(in, safePoint) >= 0) {
+            // A drone came near my way to the safe point: stop for it (0, or 1 if it is busy with a third).
+            serve(now, in, moveBlocker(in, safePoint), fired);
+        } else if (timedOut(now)) {
             land(now, Transition.T7_MOVING_ASIDE_DEADLOCK, fired);
         }
     }
@@ -326,14 +393,47 @@ public final class CollisionDetector {
             resumeIfClear(now, in, Transition.T12_GO_ON_PLEASE_OTHER_GONE, fired);
             return;
         }
+        boolean avoidingMe = isAvoidingMe(other.beacon());
+        if (!avoidingMe) {
+            servedTurnedAway = true;
+        } else if (servedTurnedAway) {
+            // It turned to a third drone, then back to me: a new encounter with it, so G_timeout restarts, as when a
+            // standing drone is handed on. A drone yielding to one passing in stages (stopped by a third each time)
+            // landed after 120 s though every stage progressed.
+            servedTurnedAway = false;
+            enteredNanos = now;
+        }
         // It was standing still or passing for me when I started yielding: no longer avoiding me = passed; unless
         // it is still in my way (it stopped for a third drone next to me, then flies on).
-        if (!isAvoidingMe(other.beacon()) && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
+        if (!avoidingMe && resumeIfClear(now, in, Transition.T10_PASSED, fired)) {
             return;
         }
-        if (state == ProtocolState.GO_ON_PLEASE && now - enteredNanos >= deadlockNanos) {
+        if (state == ProtocolState.GO_ON_PLEASE && other.beacon().state() == ProtocolState.STAND_STILL
+                && otherWaitsForMeToMove(in)) {
+            // Clear of the route of the drone I yield to, I may still stand on the route of another higher drone that
+            // stands still for me: move off every such route at once, still yielding to the same drone (6, then 9).
+            // Not while the drone I yield to passes by: it does not watch me, and my way could cross its path (3 such
+            // moves collided in the sweep).
+            List<List<UtmPoint>> routes = routesToClear(in);
+            if (safePointFinder.isOnAnyRoute(in.position(), routes)) {
+                moveAside(now, in, routes, fired);
+                if (state == ProtocolState.MOVING_ASIDE) {
+                    return;
+                }
+            }
+        }
+        if (state == ProtocolState.GO_ON_PLEASE && timedOut(now)) {
             land(now, Transition.T11_GO_ON_PLEASE_DEADLOCK, fired);
         }
+    }
+
+    private boolean otherWaitsForMeToMove(DetectorInput in) {
+        for (int id : heard(in, avoidingId)) {
+            if (waitsForMeToMove(id, in.neighbours().get(id).beacon())) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private void passingBy(long now, DetectorInput in, List<Transition> fired) {
@@ -355,6 +455,18 @@ public final class CollisionDetector {
         } else if (now - enteredNanos >= deadlockNanos) {
             backToNormal(now, Transition.T15_PASSING_TIMEOUT, fired);
         }
+    }
+
+    /**
+     * G_timeout spent in this state (or serving this drone), or the episode's bound spent out of normal flight:
+     * G_timeout for each drone heard (each may hold me for one encounter, G_timeout bounding one), at least twice.
+     * Without it, rings of hovering drones handing each other on, each hand-on restarting G_timeout, hovered for ever:
+     * 3 hours in 9 of the 504 runs of the sweep, until the test's timeout. Twice G_timeout for everyone landed the
+     * lowest drones of 8-drone swarms, which yield to each of the others in turn.
+     */
+    private boolean timedOut(long now) {
+        return now - enteredNanos >= deadlockNanos
+                || now - leftNormalNanos >= Math.max(2, episodeDrones) * deadlockNanos;
     }
 
     private void backToNormal(long now, Transition t, List<Transition> fired) {
@@ -399,6 +511,7 @@ public final class CollisionDetector {
     private void enter(long now, Transition t, List<Transition> fired) {
         state = t.to();
         enteredNanos = now;
+        servedTurnedAway = false;
         if (state != ProtocolState.MOVING_ASIDE) {
             safePoint = null;
         }

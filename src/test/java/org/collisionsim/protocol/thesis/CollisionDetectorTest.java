@@ -152,7 +152,7 @@ class CollisionDetectorTest {
     void t2TheAwaitedDroneBackToNormalAndNoRiskLetsMeResume() {
         t1ADroneBusyWithAThirdMakesMeWait();
         after(2);
-        Beacon stillBusyInMyWay = holding(3, GO_ON_PLEASE, 2, utm(15, 5));
+        Beacon stillBusyInMyWay = holding(3, GO_ON_PLEASE, 2, utm(5, 3)); // within the safe distance
         assertThat(stepStill(lower, ME, stillBusyInMyWay)).isEmpty();
         after(3);
         assertThat(stepStill(lower, ME, stillBusyInMyWay)).as("waited, but it is still busy in my way")
@@ -444,7 +444,7 @@ class CollisionDetectorTest {
     void t10NotWhileTheHigherDroneStillThreatensMe() {
         lowerSaysGoOnPlease();
         after(1);
-        Beacon stoppedForAThirdNextToMe = holding(2, STAND_STILL, 3, utm(10, 0), utm(-300, 0));
+        Beacon stoppedForAThirdNextToMe = holding(2, STAND_STILL, 3, utm(5, -3), utm(-300, 0));
         assertThat(stepStill(lower, SAFE, stoppedForAThirdNextToMe)).as("no longer avoiding me, still there")
                 .isEmpty();
         after(1);
@@ -518,7 +518,9 @@ class CollisionDetectorTest {
         stepStill(lower, ME, thirdMovingAside, fourthStillForMe);
         assertThat(lower.avoidingId()).as("no cycle: 4 waits for me, so I serve 4").isEqualTo(4);
         after(5);
-        assertThat(stepStill(lower, ME, thirdMovingAside, fourthStillForMe))
+        // the third has reached its safe point (moving toward my way to mine, it would keep me where I am)
+        Beacon thirdYielding = holding(3, GO_ON_PLEASE, 2, HIGHER_AT);
+        assertThat(stepStill(lower, ME, thirdYielding, fourthStillForMe))
                 .containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
         assertThat(lower.avoidingId()).isEqualTo(4);
     }
@@ -628,6 +630,67 @@ class CollisionDetectorTest {
     }
 
     @Test
+    void handedOnForEverTheDroneLandsAfterTwiceTheDeadlockTimeoutOutOfNormalFlight() {
+        // Drones 3 and 4, each busy with drone 2, take turns in my way every 60 s: every hand-on restarts G_timeout
+        // (120 s), so only the bound on one episode out of normal flight (240 s) ends it (a ring of 4 such drones
+        // hovered 3 hours in the sweep).
+        t1ADroneBusyWithAThirdMakesMeWait();
+        List<Transition> fired = List.of();
+        for (int k = 1; k <= 4 && fired.isEmpty(); k++) {
+            after(60);
+            boolean third = k % 2 == 0;
+            Beacon b3 = holding(3, STAND_STILL, 2, third ? utm(30, 3) : utm(30, 300), utm(30, 400));
+            Beacon b4 = holding(4, STAND_STILL, 2, third ? utm(30, 300) : utm(30, -3), utm(30, 400));
+            fired = stepStillResuming(lower, ME, flying(1, ME, 10, 0), b3, b4);
+            if (k < 4) {
+                assertThat(fired).as("hand-on %d", k).endsWith(T1_THIRD_DRONE);
+                fired = List.of();
+            }
+        }
+        assertThat(fired).as("240 s out of normal flight").containsExactly(T3_STAND_STILL_DEADLOCK);
+        assertThat(lower.state()).isEqualTo(EMERGENCY_LAND);
+    }
+
+    @Test
+    void movingAsideAvoidsAThirdDroneHoveringNearTheSafePointAndStopsForOneComingNear() {
+        lowerStandsStill();
+        after(5);
+        // Pushed off the east-west route I would go to SAFE (0, -8): drone 3 hovers 4 m beyond it.
+        UtmPoint third = utm(0, -12);
+        Beacon hoveringBeyondSafe = holding(3, GO_ON_PLEASE, 4, third);
+        assertThat(stepStill(lower, ME, HIGHER_STILL_ON_MY_LINE, hoveringBeyondSafe))
+                .containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
+        UtmPoint p = lower.safePoint().orElseThrow();
+        assertThat(p.horizontalDistanceM(SAFE)).as("not the pushed point").isGreaterThan(1);
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-300, 0)))).isFalse();
+        assertThat(new RiskCheck(SwarmSimulation.CONFIG).blocksMove(ME, p, at(hoveringBeyondSafe, clock.nanos())))
+                .as("the way there keeps the safe distance from drone 3").isFalse();
+        after(1);
+        Beacon comingAcross = flying(3, utm(-60, p.northingM() - Fixtures.N0), 10, 0);
+        assertThat(step(lower, ME, 2, holding(1, MOVING_ASIDE, 2, ME), HIGHER_STILL_ON_MY_LINE, comingAcross))
+                .as("0 from moving aside").containsExactly(T0_RISK);
+        assertThat(lower.status()).isEqualTo(new BeaconSource.Status(STAND_STILL, 3));
+        assertThat(actions.orders).as("stopped on the way").endsWith("moveTo", "stop");
+    }
+
+    @Test
+    void yieldingToOneDroneIMoveOffTheRouteOfAnotherHigherDroneStandingStillForMe() {
+        lowerSaysGoOnPlease();
+        after(1);
+        // Drone 3 stands still for me: I am on its north-south route, still yielding to drone 2.
+        Beacon thirdWaitsForMe = holding(3, STAND_STILL, 1, utm(0, 60), utm(0, -300));
+        Beacon passing = Fixtures.beacon(2, PASSING_BY, 1, 10, 0, Fixtures.line(HIGHER_AT, -10, 0, 50));
+        assertThat(stepStill(lower, SAFE, passing, thirdWaitsForMe))
+                .as("not while 2 passes by: it does not watch me").isEmpty();
+        after(1);
+        assertThat(stepStill(lower, SAFE, HIGHER_STILL_ON_MY_LINE, thirdWaitsForMe)).containsExactly(T6_MOVE_ASIDE);
+        assertThat(lower.avoidingId()).as("still yielding to 2").isEqualTo(2);
+        UtmPoint p = lower.safePoint().orElseThrow();
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(utm(0, 60), utm(0, -300)))).isFalse();
+        assertThat(new SafePoint(7.5).isOnRoute(p, List.of(HIGHER_AT, utm(-300, 0)))).as("nor onto 2's").isFalse();
+    }
+
+    @Test
     void handedOnToAnotherDroneWhileStandingStillTheDeadlockTimeoutRestarts() {
         t1ADroneBusyWithAThirdMakesMeWait();
         Beacon busyInMyWay = holding(3, STAND_STILL, 2, utm(30, 3), utm(30, 300));
@@ -656,7 +719,8 @@ class CollisionDetectorTest {
     void theLowerYieldsToAHigherDroneStoppedForAThirdToo() {
         lowerStandsStill();
         after(5);
-        Beacon higherStillForAThird = holding(2, STAND_STILL, 3, HIGHER_AT, utm(-300, 0));
+        // 60 m ahead: a hovering drone is in my way once my path within the maximum distance comes near it
+        Beacon higherStillForAThird = holding(2, STAND_STILL, 3, utm(60, 0), utm(-300, 0));
         assertThat(stepStillResuming(lower, ME, flying(1, ME, 10, 0), higherStillForAThird))
                 .as("it hovers on my way").containsExactly(T4_STAND_STILL_WAITED, T6_MOVE_ASIDE);
         assertThat(lower.avoidingId()).isEqualTo(2);
@@ -696,9 +760,15 @@ class CollisionDetectorTest {
     void noSafePointKeepsStandingStill() {
         lowerStandsStill();
         after(5);
-        // Its route goes out and back 10 m apart, with me in between: nowhere is 7.5 m from both.
-        Beacon corridor = holding(2, STAND_STILL, 1, utm(100, 5), utm(-100, 5), utm(-100, -5), utm(100, -5));
-        assertThat(stepStill(lower, ME, corridor)).containsExactly(T4_STAND_STILL_WAITED);
+        // Its route zigzags 10 m apart over 200 x 100 m around me (a survey): nowhere within the search (40 m) is
+        // 7.5 m from every leg.
+        List<UtmPoint> legs = new java.util.ArrayList<>(List.of(HIGHER_AT));
+        for (int k = -5; k <= 5; k++) {
+            legs.add(utm(k % 2 == 0 ? 100 : -100, 10 * k));
+            legs.add(utm(k % 2 == 0 ? -100 : 100, 10 * k));
+        }
+        Beacon survey = holding(2, STAND_STILL, 1, legs.toArray(UtmPoint[]::new));
+        assertThat(stepStill(lower, ME, survey)).containsExactly(T4_STAND_STILL_WAITED);
         assertThat(lower.state()).isEqualTo(STAND_STILL);
         assertThat(lower.safePoint()).isEmpty();
     }
