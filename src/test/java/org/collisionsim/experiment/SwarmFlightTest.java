@@ -60,13 +60,30 @@ class SwarmFlightTest {
         flyWithoutCollision(Path.of("missions", "multi", name));
     }
 
+    /*
+     * Open cases of issue 8, found by 240 encounters beyond the sweep (generator seeds 85-124, docs/validation.md):
+     * rings of hovering drones that end in emergency landings (d6-s107: drones 1 and 2; d8-s098: drone 1). What
+     * must hold there too: no collision, every drone down, the run completed.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"sweep-d6-s107", "sweep-d8-s098"})
+    void anOpenRingEndsInEmergencyLandingsWithoutCollision(String name) throws Exception {
+        fly(Path.of("missions", "multi", name), true);
+    }
+
     private void flyWithoutCollision(Path folder) throws Exception {
+        fly(folder, false);
+    }
+
+    private void fly(Path folder, boolean emergencyLandingsAllowed) throws Exception {
         Flights.Log log = new Flights.Log();
         RunResult r = new Runner().run(Flights.spec(Flights.load(folder), temp, temp.resolve("out"), true,
                 Experiment.CollisionPolicy.RECORD), log);
         assertThat(r.collisions()).as(log::toString).isEmpty();
         assertThat(r.outcome()).as(log::toString).isEqualTo("completed");
-        assertThat(r.drones()).as(log::toString).allSatisfy(d -> assertThat(d.landed()).isTrue())
-                .extracting(DroneResult::emergencyLanded).containsOnly(false);
+        assertThat(r.drones()).as(log::toString).allSatisfy(d -> assertThat(d.landed()).isTrue());
+        if (!emergencyLandingsAllowed) {
+            assertThat(r.drones()).as(log::toString).extracting(DroneResult::emergencyLanded).containsOnly(false);
+        }
     }
 }
