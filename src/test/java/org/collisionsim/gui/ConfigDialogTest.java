@@ -205,7 +205,9 @@ class ConfigDialogTest {
             protocol.textBox("protocol.quiet.holdMs").deleteText().enterText("50");
             awaitText(protocol.label("protocol.message"), "quiet.holdMs: must be [100, 60000], got 50");
             protocol.button("protocol.ok").requireDisabled();
-            protocol.textBox("protocol.quiet.holdMs").deleteText().enterText("2500");
+            // set, not typed: a keystroke lost under a loaded Xvfb left a bad value and the dialog open (CI rehearsal)
+            protocol.textBox("protocol.quiet.holdMs").setText("2500");
+            awaitText(protocol.label("protocol.message"), " "); // checked and accepted
             GuiHarness.closeWith(protocol, "protocol.ok");
             GuiHarness.await("the protocol dialog's answer", Duration.ofSeconds(20), () -> values.get() != null);
 
