@@ -6,7 +6,7 @@ import io.dronefleet.mavlink.MavlinkMessage;
 import io.dronefleet.mavlink.MavlinkDialect;
 import io.dronefleet.mavlink.annotations.MavlinkMessageInfo;
 import io.dronefleet.mavlink.ardupilotmega.ArdupilotmegaDialect;
-import io.dronefleet.mavlink.protocol.MavlinkPacket;
+import io.dronefleet.mavlink.protocol.util.CrcX25;
 import java.io.ByteArrayOutputStream;
 import java.io.EOFException;
 import java.io.IOException;
@@ -14,7 +14,6 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -40,6 +39,9 @@ public final class MavCodec {
     public static final int GCS_COMPONENT_ID = 190;
 
     private static final MavlinkDialect DIALECT = new ArdupilotmegaDialect();
+    /** Bytes before the payload: STX, length, (v2: flags,) sequence, system, component, message id. */
+    private static final int V1_HEADER = 6;
+    private static final int V2_HEADER = 10;
 
     private final int systemId;
     private final int componentId;
@@ -128,7 +130,7 @@ public final class MavCodec {
         boolean v2 = (buf[off] & 0xFF) != FrameSplitter.STX_V1;
         int id = v2 ? (buf[off + 7] & 0xFF) | (buf[off + 8] & 0xFF) << 8 | (buf[off + 9] & 0xFF) << 16
                 : buf[off + 5] & 0xFF;
-        if (!reads.test(id) && checksumRight(buf, off, length, id, v2)) {
+        if (!reads.test(id) && checksumRight(buf, off, id, v2)) {
             received++;
             sendV2 = v2;
             return true;
@@ -171,7 +173,7 @@ public final class MavCodec {
     }
 
     /** The frame's CRC against its message's CRC_EXTRA (dronefleet's); false for a message the dialect lacks. */
-    private boolean checksumRight(byte[] buf, int off, int length, int id, boolean v2) {
+    private boolean checksumRight(byte[] buf, int off, int id, boolean v2) {
         Integer extra = crcExtra.computeIfAbsent(id, k -> {
             Class<?> payload = DIALECT.resolve(k);
             return payload == null ? -1 : payload.getAnnotation(MavlinkMessageInfo.class).crc();
@@ -179,9 +181,12 @@ public final class MavCodec {
         if (extra < 0) {
             return false;
         }
-        byte[] frame = Arrays.copyOfRange(buf, off, off + length);
-        MavlinkPacket packet = v2 ? MavlinkPacket.fromV2Bytes(frame) : MavlinkPacket.fromV1Bytes(frame);
-        return packet != null && packet.validateCrc(extra);
+        // X.25 over the header after STX and the payload, then CRC_EXTRA; stored little-endian after the payload
+        int end = off + (v2 ? V2_HEADER : V1_HEADER) + (buf[off + 1] & 0xFF);
+        CrcX25 crc = new CrcX25();
+        crc.accumulate(buf, off + 1, end);
+        crc.accumulate(extra);
+        return crc.get() == ((buf[end] & 0xFF) | (buf[end + 1] & 0xFF) << 8);
     }
 
     private MavlinkConnection newReader() {
