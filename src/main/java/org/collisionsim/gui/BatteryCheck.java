@@ -54,10 +54,6 @@ final class BatteryCheck {
             return new Form(f, runs, seed, jobs, speedup, link, minAltitudeM, desktop, protocol);
         }
 
-        Form withProtocol(Map<String, String> values) {
-            return new Form(folder, runs, seed, jobs, speedup, link, minAltitudeM, desktop, values);
-        }
-
         void save(Preferences p) {
             p.put("battery.folder", folder);
             p.put("battery.runs", runs);

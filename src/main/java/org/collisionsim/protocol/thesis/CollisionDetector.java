@@ -376,12 +376,16 @@ public final class CollisionDetector {
     private void movingAside(long now, DetectorInput in, List<Transition> fired) {
         if (!in.neighbours().containsKey(avoidingId)) {
             resumeIfClear(now, in, Transition.T8_MOVING_ASIDE_OTHER_GONE, fired);
-        } else if (in.position().horizontalDistanceM(safePoint) <= ARRIVAL_RADIUS_M
-                && in.speedMps() < ARRIVAL_SPEED_MPS) {
+            return;
+        }
+        if (in.position().horizontalDistanceM(safePoint) <= ARRIVAL_RADIUS_M && in.speedMps() < ARRIVAL_SPEED_MPS) {
             enter(now, Transition.T9_SAFE_POINT_REACHED, fired);
-        } else if (moveBlocker(in, safePoint) >= 0) {
+            return;
+        }
+        int blocker = moveBlocker(in, safePoint);
+        if (blocker >= 0) {
             // A drone came near my way to the safe point: stop for it (0, or 1 if it is busy with a third).
-            serve(now, in, moveBlocker(in, safePoint), fired);
+            serve(now, in, blocker, fired);
         } else if (timedOut(now)) {
             land(now, Transition.T7_MOVING_ASIDE_DEADLOCK, fired);
         }
