@@ -299,7 +299,8 @@ public final class FlightBenchmark {
                     : host == null ? 1 : (b.loop.advancedSimNanos() - a.loop.advancedSimNanos()) / 1e9 / simS;
             double busy = host == null ? Double.NaN
                     : 100.0 * (b.loop.busyWallNanos() - a.loop.busyWallNanos()) / 1e9 / wallS;
-            return new Result(drones, FlightBenchmark.this.clock, host == null ? simS / wallS : speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
+            return new Result(drones, FlightBenchmark.this.clock,
+                    FlightBenchmark.this.clock == ClockMode.VIRTUAL ? simS / wallS : speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
                     busy, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),
                     (b.mav.received() - a.mav.received()) / wallS, b.mav.dropped() - a.mav.dropped(),
                     vehicles == null ? Double.NaN : 100.0 * (b.vehiclesCpuNanos - a.vehiclesCpuNanos) / 1e9 / wallS);
