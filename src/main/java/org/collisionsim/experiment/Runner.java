@@ -67,6 +67,11 @@ public final class Runner {
             throw new InputException("--drones: SITL flies at most " + SitlBackend.MAX_DRONES
                     + " drones (8-bit MAVLink system ids), the scenario has " + spec.experiment().drones());
         }
+        if (spec.experiment().gpsNoiseM() > 0 && !EmulatedBackend.NAME.equals(spec.backend())) {
+            // SITL 3.5.7's SIM_GPS_NOISE is a slow sine on the altitude only (docs/batteries.md)
+            throw new InputException("--gps-noise: the built-in emulator's; a " + spec.backend()
+                    + " vehicle's GPS is its own (SITL 3.5.7 has no horizontal GPS noise)");
+        }
         ReportWriter.checkWritable(spec.outDir()); // before anything flies, not after the flight
         boolean virtual = spec.experiment().virtual();
         if (virtual && !EmulatedBackend.NAME.equals(spec.backend())) {
@@ -134,11 +139,6 @@ public final class Runner {
     static VehicleBackend backend(RunSpec spec, SimScheduler scheduler) throws InputException {
         EmulatorOptions emulator = EmulatorOptions.arduCopter357().withWind(spec.experiment().wind(),
                 spec.experiment().seed()).withGpsNoise(spec.experiment().gpsNoiseM());
-        if (spec.experiment().gpsNoiseM() > 0 && !EmulatedBackend.NAME.equals(spec.backend())) {
-            // SITL 3.5.7's SIM_GPS_NOISE is a slow sine on the altitude only (docs/batteries.md)
-            throw new InputException("--gps-noise: the built-in emulator's; a " + spec.backend()
-                    + " vehicle's GPS is its own (SITL 3.5.7 has no horizontal GPS noise)");
-        }
         return switch (spec.backend()) {
             case EmulatedBackend.NAME -> spec.experiment().virtual()
                     ? new VirtualEmulatedBackend(scheduler, emulator, MAVLINK_LATENCY,
