@@ -8,7 +8,6 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.LinkedHashMap;
 import java.util.stream.Stream;
@@ -175,7 +174,7 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
         Scenario scenario = new ScenarioLoader().load(Path.of(r.scenarioDir()), minAltitudeM, null);
         ExperimentConfig config = ExperimentConfig.defaults(scenario.droneCount(), speedup, minAltitudeM, r.seed())
                 .withDisturbances(Duration.ofMillis(Math.round(startJitterS * 1000)), Wind.parse("wind", wind))
-                .withClock(ClockMode.valueOf(clock.toUpperCase(Locale.ROOT))).withGpsNoise(gpsNoiseM);
+                .withClock(ClockMode.ofLabel(clock)).withGpsNoise(gpsNoiseM);
         Path file = batteryDir.resolve(protocolFile);
         ProtocolCatalog catalog = ProtocolCatalog.load(protocolJars.stream().map(Path::of).toList());
         Protocol flown = r.protocol() ? catalog.find(protocol).configure(file) : catalog.find(NO_PROTOCOL).configure(null);

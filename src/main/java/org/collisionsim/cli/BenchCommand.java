@@ -266,7 +266,7 @@ final class BenchCommand implements Runnable {
             o.println();
             line(o, "runs", "%d (%d scenarios x 2 x %d seeds), %d workers, %s", plan.runs().size(),
                     plan.runs().size() / 2 / battery.runs, battery.runs, Math.min(execution.jobs(plan.backend()),
-                    plan.runs().size()), FlightOptions.pace(ClockMode.valueOf(plan.clock().toUpperCase(Locale.ROOT)),
+                    plan.runs().size()), FlightOptions.pace(ClockMode.ofLabel(plan.clock()),
                     plan.speedup()));
             line(o, "wall", "%.1f s (%.1f s per run)", wallS, wallS / plan.runs().size());
             line(o, "CPU", "%.1f s (%.0f %% of a core on average)", cpuS, 100 * cpuS / wallS);

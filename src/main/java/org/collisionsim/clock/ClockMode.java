@@ -13,4 +13,9 @@ public enum ClockMode {
     public String label() {
         return name().toLowerCase(Locale.ROOT);
     }
+
+    /** The mode of a {@link #label()} (as plan.json keeps it). */
+    public static ClockMode ofLabel(String label) {
+        return valueOf(label.toUpperCase(Locale.ROOT));
+    }
 }
