@@ -1,7 +1,6 @@
 package org.collisionsim.vehicle;
 
 import java.time.Duration;
-import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 import java.util.random.RandomGenerator;
 import org.collisionsim.clock.SimScheduler;
@@ -21,7 +20,6 @@ public final class MemoryLink {
     private final boolean faulty;
     private final long faultsFromNanos;
     private final RandomGenerator random;
-    private final AtomicLong lost = new AtomicLong();
     private volatile Consumer<byte[]> toController = frame -> { };
     private volatile Consumer<byte[]> toVehicle = frame -> { };
     private volatile boolean closed;
@@ -43,10 +41,6 @@ public final class MemoryLink {
         this.random = random;
     }
 
-    /** Frames the faults lost, both ways. */
-    public long lost() {
-        return lost.get();
-    }
 
     /** Where the frames the vehicle sends arrive (the controller's side). */
     public void controllerReceives(Consumer<byte[]> receiver) {
@@ -82,7 +76,6 @@ public final class MemoryLink {
             return;
         }
         if (draw(faults.lossP())) {
-            lost.incrementAndGet();
             return;
         }
         int copies = draw(faults.duplicateP()) ? 2 : 1;
