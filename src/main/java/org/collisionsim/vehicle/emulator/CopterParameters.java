@@ -55,7 +55,7 @@ final class CopterParameters {
 
     /** 3.5 slows toward a stop at twice WPNAV_ACCEL (its slow-down distance v²/4a). */
     double stopDecelMps2() {
-        return 2 * get(CopterParam.WPNAV_ACCEL) / 100.0;
+        return 2 * si(CopterParam.WPNAV_ACCEL);
     }
 
     long disarmDelayNanos() {
