@@ -11,6 +11,7 @@ import java.util.function.Function;
 import org.collisionsim.experiment.ExperimentListener;
 import org.collisionsim.experiment.RunControl;
 import org.collisionsim.mission.InputException;
+import org.collisionsim.vehicle.vagrant.VagrantBackend;
 
 /**
  * Runs a plan's runs on J worker threads of this JVM. Each run has its own clock, Broker (on a free port),
@@ -33,6 +34,11 @@ public final class LocalExecutor {
             throw new InputException("--jobs: must be 1..1024, got " + jobs);
         }
         return (int) jobs;
+    }
+
+    /** Runs at once on this backend: a fleet of VMs flies one run at a time, any other as many as asked. */
+    public static int jobsOn(String backend, int requested) {
+        return VagrantBackend.NAME.equals(backend) ? 1 : requested;
     }
 
     /** Runs at once cannot share one controller port (a fixed {@code --port}). */

@@ -71,10 +71,8 @@ final class BatteryExecution {
 
     /** Runs at once: --jobs, else one per core; one on a fleet of VMs. */
     int jobs(String backend) {
-        if (options.jobs != null) {
-            return options.jobs;
-        }
-        return VagrantBackend.NAME.equals(backend) ? 1 : Runtime.getRuntime().availableProcessors();
+        return LocalExecutor.jobsOn(backend, options.jobs != null ? options.jobs
+                : Runtime.getRuntime().availableProcessors());
     }
 
     /** Runs (or submits) these runs of the plan; returns the exit code. */

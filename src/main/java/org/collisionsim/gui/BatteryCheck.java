@@ -106,8 +106,8 @@ final class BatteryCheck {
                 Long.MAX_VALUE));
         long seed = SettingsCheck.whole("--seed", f.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
         // a fleet of VMs flies one run at a time, whatever the field says (the window's line shows it)
-        int jobs = vehicles.vagrant() != null ? 1 : LocalExecutor.checkJobs(SettingsCheck.whole("--jobs", f.jobs(),
-                Long.MIN_VALUE, Long.MAX_VALUE));
+        int jobs = LocalExecutor.jobsOn(backend, LocalExecutor.checkJobs(SettingsCheck.whole("--jobs", f.jobs(),
+                Long.MIN_VALUE, Long.MAX_VALUE)));
         LocalExecutor.checkPort(vehicles.controllerUdp().getPort(), jobs);
         double speedup = SettingsCheck.positive("--speedup", f.speedup());
         String link = LinkModels.parse(f.link().strip()).spec();
