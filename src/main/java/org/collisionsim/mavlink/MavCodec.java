@@ -14,12 +14,12 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
+import java.util.BitSet;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.function.IntPredicate;
-import java.util.stream.Collectors;
 
 /**
  * One link's MAVLink codec, used by both ends (controller and emulator): bytes in, messages out, and back.
@@ -82,9 +82,9 @@ public final class MavCodec {
 
     /** The message ids of these dronefleet payload classes (for {@code reads}). */
     public static IntPredicate ids(Set<Class<?>> payloads) {
-        Set<Integer> ids = payloads.stream().map(c -> c.getAnnotation(MavlinkMessageInfo.class).id())
-                .collect(Collectors.toUnmodifiableSet());
-        return ids::contains;
+        BitSet ids = new BitSet(); // tested for every frame received: no boxing
+        payloads.forEach(c -> ids.set(c.getAnnotation(MavlinkMessageInfo.class).id()));
+        return ids::get;
     }
 
     /** Adds received bytes (a TCP read or a datagram) and returns the messages they complete, in order. */
