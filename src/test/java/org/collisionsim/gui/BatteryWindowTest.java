@@ -49,11 +49,11 @@ class BatteryWindowTest {
             Robot robot = h.robot();
             BatteryWindow.launch(h.context, temp.resolve("no-such-folder"));
             FrameFixture w = WindowFinder.findFrame("battery").withTimeout(20, TimeUnit.SECONDS).using(robot);
-            awaitText(w, "battery.message", temp.resolve("no-such-folder") + ": not a folder of scenarios");
+            GuiHarness.awaitText(w.label("battery.message"), temp.resolve("no-such-folder") + ": not a folder of scenarios");
             w.button("battery.start").requireDisabled();
             w.textBox("battery.runs").deleteText().enterText("0");
             w.textBox("battery.folder").deleteText().enterText(scenarios.toString());
-            awaitText(w, "battery.message", "--runs: must be 1..100000, got 0");
+            GuiHarness.awaitText(w.label("battery.message"), "--runs: must be 1..100000, got 0");
             w.button("battery.start").requireDisabled();
             w.textBox("battery.runs").deleteText().enterText("1");
             w.textBox("battery.seed").deleteText().enterText("3");
@@ -183,7 +183,7 @@ class BatteryWindowTest {
             FrameFixture w = WindowFinder.findFrame("battery").withTimeout(20, TimeUnit.SECONDS).using(robot);
             w.label("battery.vehicles").requireText("built-in emulator");
             w.textBox("battery.folder").deleteText().enterText("missions/thesis/2-head-on/speeds.txt");
-            awaitText(w, "battery.message", "missions/thesis/2-head-on/speeds.txt: not a folder of scenarios");
+            GuiHarness.awaitText(w.label("battery.message"), "missions/thesis/2-head-on/speeds.txt: not a folder of scenarios");
             w.button("battery.start").requireDisabled();
             w.textBox("battery.folder").deleteText().enterText("missions/thesis");
             w.button("battery.start").requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS));
@@ -229,7 +229,4 @@ class BatteryWindowTest {
                 () -> window.batteryDir() != null && !window.batteryRunning()));
     }
 
-    private static void awaitText(FrameFixture w, String label, String text) throws InterruptedException {
-        GuiHarness.await("'" + text + "'", Duration.ofSeconds(20), () -> text.equals(w.label(label).text()));
-    }
 }

@@ -15,7 +15,6 @@ import org.assertj.swing.core.Robot;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
-import org.assertj.swing.fixture.JLabelFixture;
 import org.assertj.swing.timing.Timeout;
 import org.collisionsim.cli.PluginJars;
 import org.collisionsim.experiment.RunSpec;
@@ -129,22 +128,22 @@ class ConfigDialogTest {
 
             config.radioButton("backend.vagrant").click();
             config.textBox("vmFolder").requireEnabled();
-            awaitText(config.label("message"), "--backend vagrant: give the folder of drone VMs with --vm-dir DIR");
+            GuiHarness.awaitText(config.label("message"), "--backend vagrant: give the folder of drone VMs with --vm-dir DIR");
             config.button("ok").requireDisabled();
             config.textBox("vmFolder").enterText(temp.resolve("missing").toString());
-            awaitText(config.label("message"), temp.resolve("missing") + ": --vm-dir: not a folder");
+            GuiHarness.awaitText(config.label("message"), temp.resolve("missing") + ": --vm-dir: not a folder");
             config.textBox("vmFolder").deleteText().enterText(file.toString());
-            awaitText(config.label("message"), file + ": --vm-dir: not a folder");
+            GuiHarness.awaitText(config.label("message"), file + ": --vm-dir: not a folder");
             config.button("ok").requireDisabled();
             config.textBox("vmFolder").deleteText().enterText(fleet.toString());
             config.button("ok").requireEnabled(DIALOG);
 
             config.textBox("host").deleteText().enterText("localhost");
-            awaitText(config.label("message"), "--host-ip: expected an IP address, got 'localhost'");
+            GuiHarness.awaitText(config.label("message"), "--host-ip: expected an IP address, got 'localhost'");
             config.button("ok").requireDisabled();
             config.textBox("host").deleteText().enterText("127.0.0.1");
             config.textBox("port").deleteText().enterText("70000");
-            awaitText(config.label("message"), "--port: must be 0..65535, got 70000");
+            GuiHarness.awaitText(config.label("message"), "--port: must be 0..65535, got 70000");
             config.textBox("port").deleteText().enterText("14550");
             config.button("ok").requireEnabled(DIALOG);
             GuiHarness.closeWith(config, "ok");
@@ -203,11 +202,11 @@ class ConfigDialogTest {
                     .equals(c.getName()))).isEmpty();
 
             protocol.textBox("protocol.quiet.holdMs").deleteText().enterText("50");
-            awaitText(protocol.label("protocol.message"), "quiet.holdMs: must be [100, 60000], got 50");
+            GuiHarness.awaitText(protocol.label("protocol.message"), "quiet.holdMs: must be [100, 60000], got 50");
             protocol.button("protocol.ok").requireDisabled();
             // set, not typed: a keystroke lost under a loaded Xvfb left a bad value and the dialog open (CI rehearsal)
             protocol.textBox("protocol.quiet.holdMs").setText("2500");
-            awaitText(protocol.label("protocol.message"), " "); // checked and accepted
+            GuiHarness.awaitText(protocol.label("protocol.message"), " "); // checked and accepted
             GuiHarness.closeWith(protocol, "protocol.ok");
             GuiHarness.await("the protocol dialog's answer", Duration.ofSeconds(20), () -> values.get() != null);
 
@@ -246,7 +245,4 @@ class ConfigDialogTest {
                 }));
     }
 
-    private static void awaitText(JLabelFixture label, String text) throws InterruptedException {
-        GuiHarness.await("'" + text + "'", Duration.ofSeconds(20), () -> text.equals(label.text()));
-    }
 }

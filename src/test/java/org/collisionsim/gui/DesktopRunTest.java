@@ -15,7 +15,6 @@ import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
 import org.assertj.swing.fixture.FrameFixture;
 import org.assertj.swing.fixture.JFileChooserFixture;
-import org.assertj.swing.fixture.JLabelFixture;
 import org.assertj.swing.timing.Timeout;
 import org.collisionsim.report.RunResult;
 import org.junit.jupiter.api.BeforeEach;
@@ -51,7 +50,7 @@ class DesktopRunTest {
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
             config.textBox("speedup").deleteText().enterText("fast");
             config.button("ok").requireDisabled();
-            awaitText(config.label("message"), "--speedup: not a number: 'fast'");
+            GuiHarness.awaitText(config.label("message"), "--speedup: not a number: 'fast'");
             config.button("ok").requireDisabled();
             config.textBox("speedup").deleteText().enterText("15");
             config.textBox("tileUrl").deleteText();
@@ -64,7 +63,7 @@ class DesktopRunTest {
                     .using(robot);
             protocol.textBox("protocol.beacon.periodMs").deleteText().enterText("0");
             protocol.button("protocol.ok").requireDisabled();
-            awaitText(protocol.label("protocol.message"), "beacon.periodMs: must be in [1, 86400000], got 0");
+            GuiHarness.awaitText(protocol.label("protocol.message"), "beacon.periodMs: must be in [1, 86400000], got 0");
             protocol.button("protocol.ok").requireDisabled();
             protocol.button("protocol.reset").click();
             protocol.textBox("protocol.beacon.periodMs").requireText("200");
@@ -141,9 +140,6 @@ class DesktopRunTest {
         }
     }
 
-    private static void awaitText(JLabelFixture label, String text) throws InterruptedException {
-        GuiHarness.await("'" + text + "'", Duration.ofSeconds(20), () -> text.equals(label.text()));
-    }
 
     @Test
     void aCollisionWithTheProtocolOffShowsTheCollisionDialog() throws Exception {

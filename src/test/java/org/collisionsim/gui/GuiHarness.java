@@ -19,6 +19,7 @@ import org.assertj.swing.core.Robot;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.fixture.DialogFixture;
 import org.assertj.swing.fixture.JButtonFixture;
+import org.assertj.swing.fixture.JLabelFixture;
 import org.assertj.swing.timing.Timeout;
 
 /**
@@ -68,6 +69,11 @@ final class GuiHarness implements AutoCloseable {
         }
     }
 
+    /** Waits until the label shows exactly this text (a check's message comes from a worker). */
+    static void awaitText(JLabelFixture label, String text) throws InterruptedException {
+        await("'" + text + "'", Duration.ofSeconds(20), () -> text.equals(label.text()));
+    }
+
     /**
      * Clicks a dialog's button that closes it and waits until it has closed. Under a loaded Xvfb a robot click now
      * and then never reaches the button (CI saw the protocol dialog stay open after its OK was clicked), so the
@@ -89,7 +95,7 @@ final class GuiHarness implements AutoCloseable {
     }
 
     /** Waits until the condition holds or the timeout passes, whichever comes first. */
-    private static void pollFor(Duration timeout, BooleanSupplier condition) throws InterruptedException {
+    static void pollFor(Duration timeout, BooleanSupplier condition) throws InterruptedException {
         long deadline = System.nanoTime() + timeout.toNanos();
         while (!condition.getAsBoolean() && System.nanoTime() < deadline) {
             Thread.sleep(25);
