@@ -9,7 +9,6 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
-import java.util.stream.Stream;
 import org.assertj.swing.core.Robot;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.finder.WindowFinder;
@@ -80,7 +79,9 @@ class ReplayTest {
             frame.button("replay.play").requireText("Play");
             double paused = GuiActionRunner.execute(replay::shownS);
             assertThat(GuiActionRunner.execute(replay::isPlaying)).isFalse();
-            assertThat(GuiActionRunner.execute(replay::shownS)).isEqualTo(paused);
+            // a second at 50×: a replay still playing would have moved on by far more than a tick
+            GuiHarness.pollFor(Duration.ofSeconds(1), () -> GuiActionRunner.execute(replay::shownS) != paused);
+            assertThat(GuiActionRunner.execute(replay::shownS)).as("paused").isEqualTo(paused);
 
             // in the middle of the test, before they met: both fly their missions
             double collisionAt = firstAuto() + run.collisions().get(0).timeS();
@@ -113,7 +114,8 @@ class ReplayTest {
             assertThatThrownBy(() -> new Desktop(h.context).replay(empty)).isInstanceOf(InputException.class)
                     .hasMessage(empty + ": not a results folder (no summary.json; `run` and the desktop's Save "
                             + "write one)");
-            Path broken = copy(results, temp.resolve("broken"));
+            Path broken = temp.resolve("broken");
+            Folders.copy(results, broken);
             List<String> lines = Files.readAllLines(broken.resolve("drone-2.csv"));
             lines.set(2, lines.get(2).replaceFirst(",[^,]*,", ",north,"));
             Files.write(broken.resolve("drone-2.csv"), lines);
@@ -140,7 +142,8 @@ class ReplayTest {
         try (GuiHarness h = new GuiHarness(temp)) {
             Robot robot = h.robot();
             h.prefs.put("tileUrl", "");
-            Path saved = copy(results, temp.resolve("saved"));
+            Path saved = temp.resolve("saved");
+            Folders.copy(results, saved);
             double collisionAt = firstAuto() + run.collisions().get(0).timeS();
             Files.writeString(saved.resolve("protocol-states.csv"), String.format(java.util.Locale.ROOT,
                     "timeS,drone,state%n%.3f,1,NORMAL%n%.3f,2,NORMAL%n%.3f,1,STAND_STILL%n", firstAuto(),
@@ -164,15 +167,5 @@ class ReplayTest {
     private static double firstAuto() {
         return run.drones().stream().flatMap(d -> d.track().stream()).filter(t -> "AUTO".equals(t.mode()))
                 .mapToDouble(t -> t.timeS()).min().orElseThrow();
-    }
-
-    private static Path copy(Path from, Path to) throws Exception {
-        Files.createDirectories(to);
-        try (Stream<Path> files = Files.list(from)) {
-            for (Path f : files.filter(Files::isRegularFile).toList()) {
-                Files.copy(f, to.resolve(f.getFileName()));
-            }
-        }
-        return to;
     }
 }
