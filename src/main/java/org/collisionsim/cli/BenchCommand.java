@@ -6,7 +6,6 @@ import java.time.Duration;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
-import org.collisionsim.avoidance.BrokerBenchmark;
 import org.collisionsim.battery.BatteryPlan;
 import org.collisionsim.battery.BatteryResults;
 import org.collisionsim.clock.ClockMode;
@@ -29,11 +28,11 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code collisionsim bench flight|broker}: load tests, described in docs/performance.md. */
+/** {@code collisionsim bench flight|battery}: load tests, described in docs/performance.md. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
-        description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'broker' "
-                + "loads the beacon broker with N drones, 'battery' times a battery. See docs/performance.md.",
-        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class, BenchCommand.Battery.class})
+        description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'battery' "
+                + "times a battery. See docs/performance.md.",
+        subcommands = {BenchCommand.Flight.class, BenchCommand.Battery.class})
 final class BenchCommand implements Runnable {
 
     @Spec
@@ -123,9 +122,9 @@ final class BenchCommand implements Runnable {
             if (sitl) {
                 line(out, "vehicle time ratio", "%.3f (SITL's own clock over the run's, mean over the drones)",
                         r.emulatorRatio());
-            } else {
-                line(out, "emulator time ratio", "%.3f (emulator thread busy %.0f %%)", r.emulatorRatio(),
-                        r.emulatorBusyPercent());
+            }
+            if (r.clock() == ClockMode.SCALED) {
+                line(out, "late events", "at most %.3f s of wall time after their deadline", r.lagWallS());
             }
             line(out, "CPU per drone", "%.3f %% of a core (process %.0f %%)", r.cpuPercentPerDrone(),
                     r.processCpuPercent());
@@ -158,53 +157,6 @@ final class BenchCommand implements Runnable {
                 public void event(String text, double simS) {
                 }
             };
-        }
-    }
-
-    @Command(name = "broker", mixinStandardHelpOptions = true,
-            description = "Load the beacon broker with N drones flying over a square area, each sending a full "
-                    + "beacon every beacon period over loopback UDP.")
-    static final class Broker implements Callable<Integer> {
-
-        @Spec
-        CommandSpec spec;
-
-        @Option(names = "--drones", paramLabel = "N", required = true, description = "How many drones.")
-        int drones;
-
-        @Option(names = "--duration", paramLabel = "S", defaultValue = "20",
-                description = "Wall seconds to run (default ${DEFAULT-VALUE}).")
-        double durationS;
-
-        @Option(names = "--area", paramLabel = "M", defaultValue = "5000",
-                description = "Side of the square the drones fly over, metres (default ${DEFAULT-VALUE}).")
-        double areaM;
-
-        @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a", defaultValue = "80211a",
-                description = "Wireless link model (default ${DEFAULT-VALUE}).")
-        String link;
-
-        @Override
-        public Integer call() throws Exception {
-            PrintWriter out = spec.commandLine().getOut();
-            int n = OptionRanges.count("--drones", drones, 1, Short.MAX_VALUE); // beacon ids are 16-bit
-            Duration wall = seconds("--duration", durationS);
-            BrokerBenchmark bench = new BrokerBenchmark(n, OptionRanges.positive("--area", areaM,
-                    OptionRanges.MAX_AREA_M), LinkModels.parse(link), 1);
-            out.printf(Locale.ROOT, "bench broker: %d drones over %.0f m, link %s, %s s%n", n, areaM, link,
-                    durationS);
-            out.flush();
-            BrokerBenchmark.Result r = bench.run(wall);
-            line(out, "drones", "%d", r.drones());
-            line(out, "wall", "%.1f s", r.wall().toNanos() / 1e9);
-            line(out, "beacons sent / handled", "%d / %d", r.beaconsSent(), r.beaconsHandled());
-            line(out, "beacons per second", "%.0f handled", r.beaconsPerSecond());
-            line(out, "decisions per second", "%.0f (delivered %.1f %%)", r.decisionsPerSecond(),
-                    100 * r.deliveredFraction());
-            line(out, "CPU", "process %.1f %%, broker thread %.1f %% of a core", r.processCpuPercent(),
-                    r.brokerCpuPercent());
-            out.flush();
-            return 0;
         }
     }
 

@@ -7,10 +7,8 @@ import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
-import org.collisionsim.clock.ScaledClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mission.InputException;
-import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.collisionsim.vehicle.emulator.EmulatorHost;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
 import org.collisionsim.vehicle.emulator.HostedCopter;
@@ -50,9 +48,8 @@ final class EmulateCommand implements Callable<Integer> {
         InetSocketAddress udpOut = out == null ? null : parseUdpOut(out);
         GeoPoint start = new GeoPoint(h[0], h[1], h[2]);
         CountDownLatch interrupted = new CountDownLatch(1);
-        try (EmulatedBackend backend = new EmulatedBackend(new ScaledClock(speedup),
-                EmulatorOptions.arduCopter357())) {
-            List<HostedCopter> served = backend.serveTcp(Collections.nCopies(drones, start),
+        try (EmulatorHost host = new EmulatorHost(speedup, EmulatorOptions.arduCopter357())) {
+            List<HostedCopter> served = host.serveSitlPorts(Collections.nCopies(drones, start),
                     Collections.nCopies(drones, h[3]), udpOut);
             Runtime.getRuntime().addShutdownHook(new Thread(() -> {
                 served.forEach(HostedCopter::close);

@@ -5,9 +5,8 @@ import java.util.concurrent.ScheduledFuture;
 
 /**
  * Work on simulated time (beacons, risk checks, collision checks, physics ticks, command timeouts), and the way a
- * run's driver thread lets time pass. Two implementations: {@link WallScheduler} (threads on a clock scaled from
- * wall time, for watching and for real vehicles) and {@link VirtualTime} (one discrete-event schedule, as fast as
- * the CPU allows, the same every time).
+ * run's driver thread lets time pass: the run's {@link EventLoop}, on virtual time or paced to the wall clock. The
+ * pure logic sees only this interface.
  */
 public interface SimScheduler extends AutoCloseable {
 
@@ -25,10 +24,10 @@ public interface SimScheduler extends AutoCloseable {
     void execute(Runnable task);
 
     /**
-     * Called by the run's driver thread while it waits for something to happen: on wall time it waits (at most
-     * {@code wakeWallMs}, or until {@code monitor} is notified); on virtual time it runs the next instant's events.
+     * Called by the run's driver while it waits for something to happen: runs the next instant's events (paced: no
+     * earlier than their wall deadline).
      */
-    void idle(Object monitor, long wakeWallMs) throws InterruptedException;
+    void idle();
 
     @Override
     void close();

@@ -2,6 +2,7 @@ package org.collisionsim.experiment;
 
 import java.util.List;
 import java.util.Map;
+import org.collisionsim.protocol.DroneStats;
 import org.collisionsim.mavlink.Drone;
 import org.collisionsim.protocol.ProtocolView;
 import org.collisionsim.report.BeaconStats;
@@ -26,14 +27,15 @@ public interface Avoidance extends AutoCloseable {
     /** The test has begun: drones fly their missions now. */
     void testStarted(long simNanos);
 
-    /** Seconds in each protocol state by state name, from the start of the test to {@code untilNanos}. */
-    Map<String, Double> stateTimesS(int droneId, long untilNanos);
+    /**
+     * What the protocol reports of a drone from the start of the test to {@code untilNanos}: seconds in each state,
+     * its counters ({@link DroneStats#RISKS_SOLVED} among them). Asked once per drone, when the results are built.
+     */
+    DroneStats stats(int droneId, long untilNanos);
 
-    int risksSolved(int droneId);
-
-    /** What the protocol counted on this drone by name (risksSolved among them), to {@code untilNanos}. */
-    default Map<String, Long> counters(int droneId, long untilNanos) {
-        return Map.of();
+    /** Why the run cannot be trusted any more (a plug-in caught looping or blocked), or null. */
+    default String fatal() {
+        return null;
     }
 
     /** Why the protocol stopped on this drone before the end (it threw or blocked), or "". */

@@ -16,8 +16,8 @@ import org.collisionsim.vehicle.Vehicle;
 
 /**
  * One drone during a run: its vehicle, its controller handle, and what the experiment watches about it (waypoints
- * reached, progress, landing, track). Telemetry callbacks arrive on the MAVLink I/O thread; the experiment thread
- * reads the volatile fields.
+ * reached, progress, landing, track). Everything runs on the run's event loop: telemetry callbacks and the
+ * experiment's checks alike.
  */
 final class DroneRun implements DroneListener {
 
@@ -36,23 +36,22 @@ final class DroneRun implements DroneListener {
     private final Utm utm;
     private final boolean recordTracks;
     private final ExperimentListener listener;
-    private final Object notifier;
     /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection on the MAVLink I/O thread. */
     private final List<Report> track = new ArrayList<>();
 
-    private volatile boolean testRunning;
-    private volatile int waypointsReached;
-    private volatile long progressNanos;
-    private volatile long landedNanos = -1;
+    private boolean testRunning;
+    private int waypointsReached;
+    private long progressNanos;
+    private long landedNanos = -1;
     /** The vehicle's own boot time (ms) at the start of the test and at its landing, -1 until known. */
-    private volatile long testStartVehicleMs = -1;
-    private volatile long landedVehicleMs = -1;
+    private long testStartVehicleMs = -1;
+    private long landedVehicleMs = -1;
     /** The drone flew its mission to the appended LAND (MISSION_CURRENT reached it). */
-    private volatile boolean reachedLand;
+    private boolean reachedLand;
     private GeoPoint progressPoint;
 
     DroneRun(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
-             boolean recordTracks, ExperimentListener listener, Object notifier) {
+             boolean recordTracks, ExperimentListener listener) {
         this.id = id;
         this.mission = mission;
         this.speedMps = speedMps;
@@ -63,7 +62,6 @@ final class DroneRun implements DroneListener {
         this.utm = utm;
         this.recordTracks = recordTracks;
         this.listener = listener;
-        this.notifier = notifier;
     }
 
     void testStarted(long nowNanos) {
@@ -77,9 +75,7 @@ final class DroneRun implements DroneListener {
         long now = clock.nanos();
         if (s.hasPosition()) {
             if (recordTracks) {
-                synchronized (track) {
-                    track.add(new Report(now, s));
-                }
+                track.add(new Report(now, s));
             }
             if (testRunning) {
                 GeoPoint p = s.position().withAltM(s.relativeAltM());
@@ -96,9 +92,6 @@ final class DroneRun implements DroneListener {
             landedNanos = now;
             landedVehicleMs = drone.vehicleBootMs();
             listener.event("drone " + id + " landed and disarmed", now / 1e9);
-        }
-        synchronized (notifier) {
-            notifier.notifyAll();
         }
     }
 
@@ -155,12 +148,8 @@ final class DroneRun implements DroneListener {
     }
 
     List<TrackSample> track() {
-        List<Report> reports;
-        synchronized (track) {
-            reports = List.copyOf(track);
-        }
-        List<TrackSample> out = new ArrayList<>(reports.size());
-        for (Report r : reports) {
+        List<TrackSample> out = new ArrayList<>(track.size());
+        for (Report r : track) {
             DroneState s = r.state();
             UtmPoint u = utm.toUtm(s.position());
             out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),

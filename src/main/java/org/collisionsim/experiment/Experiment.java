@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -12,14 +13,13 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.SplittableRandom;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.ScheduledFuture;
 import java.util.function.Function;
 import java.util.function.Predicate;
 import java.util.function.Supplier;
 import java.util.stream.Collectors;
 import org.collisionsim.avoidance.CollisionCheck;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.GeoPoint;
@@ -32,6 +32,7 @@ import org.collisionsim.mavlink.MavController;
 import org.collisionsim.mission.Mission;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.mission.Scenario;
+import org.collisionsim.protocol.DroneStats;
 import org.collisionsim.report.CollisionRecord;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.ProtocolStates;
@@ -52,8 +53,6 @@ public final class Experiment {
     private static final double TAKE_OFF_DONE = 0.95;
     /** A vehicle clock this far from the simulation clock makes the reported times wrong enough to say so. */
     private static final double CLOCK_RATE_TOLERANCE = 0.03;
-    /** On wall time the experiment thread wakes at least this often to check deadlines and dead vehicles. */
-    private static final long WAKE_MS = 100;
 
     /** How often each drone's protocol state is sampled for protocol-states.csv (the replay's colours). */
     private static final Duration STATE_SAMPLE = Duration.ofMillis(200);
@@ -66,6 +65,7 @@ public final class Experiment {
 
     private final Scenario scenario;
     private final ExperimentConfig config;
+    private final EventLoop loop;
     private final SimClock clock;
     private final SimScheduler scheduler;
     private final VehicleBackend backend;
@@ -78,19 +78,18 @@ public final class Experiment {
     private final RunControl control;
     private final Utm utm;
 
-    private final Object notifier = new Object();
     private final List<DroneRun> runs = new ArrayList<>();
-    private final List<CollisionRecord> collisions = new CopyOnWriteArrayList<>();
-    /** Guarded by itself: sampled on the scheduler's thread, read once the run is over. */
+    private final List<CollisionRecord> collisions = new ArrayList<>();
     private final ProtocolStates states = new ProtocolStates();
     /** Pairs already reported: a pair that stays close is one collision, not one per check. */
-    private final Set<List<Integer>> collided = ConcurrentHashMap.newKeySet();
+    private final Set<List<Integer>> collided = new HashSet<>();
+    /** What went wrong without ending the run, in order: the results carry it (summary.json, summary.txt). */
+    private final List<String> warnings = new ArrayList<>();
     private volatile Phase phase = Phase.CONFIGURING;
     private volatile long testStartNanos = -1;
     private List<Long> startDelays;
 
-    public Experiment(Scenario scenario, ExperimentConfig config, SimClock clock, SimScheduler scheduler,
-                      VehicleBackend backend, MavController controller, Avoidance avoidance,
+    public Experiment(Scenario scenario, ExperimentConfig config, EventLoop loop, VehicleBackend backend, MavController controller, Avoidance avoidance,
                       CollisionCheck collisionCheck, Duration collisionCheckPeriod,
                       CollisionPolicy collisionPolicy, ExperimentListener listener, RunControl control) {
         if (config.drones() < 1 || config.drones() > scenario.droneCount()) {
@@ -98,8 +97,9 @@ public final class Experiment {
         }
         this.scenario = scenario;
         this.config = config;
-        this.clock = clock;
-        this.scheduler = scheduler;
+        this.loop = loop;
+        this.clock = loop;
+        this.scheduler = loop;
         this.backend = backend;
         this.controller = controller;
         this.avoidance = avoidance;
@@ -109,6 +109,7 @@ public final class Experiment {
         this.listener = listener;
         this.control = control;
         this.utm = Utm.containing(scenario.mission(1).start());
+        loop.onFailure(this::warn);
     }
 
     public Phase phase() {
@@ -238,9 +239,7 @@ public final class Experiment {
 
     /** Each drone's protocol state over the test, sampled as the desktop's map shows it (protocol-states.csv). */
     public Map<Integer, List<ProtocolStates.Change>> protocolStates() {
-        synchronized (states) {
-            return states.changes();
-        }
+        return states.changes();
     }
 
     private void sampleStates() {
@@ -248,9 +247,7 @@ public final class Experiment {
         for (DroneRun r : runs) {
             if (!r.landed()) {
                 String state = avoidance.view(r.id, now).state();
-                synchronized (states) {
-                    states.observe(r.id, now / 1e9, state);
-                }
+                states.observe(r.id, now / 1e9, state);
             }
         }
     }
@@ -282,7 +279,7 @@ public final class Experiment {
             }
             Drone d = controller.attach(id, v.endpoint());
             DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
-                    listener, notifier);
+                    listener);
             d.addListener(run);
             runs.add(run);
         }
@@ -348,7 +345,6 @@ public final class Experiment {
 
     /** Waits for an order's result; the controller's own timeouts end it. */
     private CommandResult waitFor(CompletableFuture<CommandResult> f) throws RunAbort {
-        f.whenComplete((r, t) -> nudge());
         while (!f.isDone()) {
             checkVehiclesAlive();
             pause();
@@ -420,9 +416,6 @@ public final class Experiment {
                         record.droneA(), record.droneB(), record.distanceM()));
             }
         }
-        if (!found.isEmpty()) {
-            nudge();
-        }
     }
 
     /**
@@ -441,13 +434,9 @@ public final class Experiment {
         Predicate<DroneRun> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
                 && orders.get(r).getNow(CommandResult.FAILED).ok();
         long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
-        try {
-            while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
-                    || orders.keySet().stream().anyMatch(landing))) {
-                pause();
-            }
-        } catch (RunAbort interrupted) {
-            event("stopped waiting for the landings: " + interrupted.getMessage());
+        while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
+                || orders.keySet().stream().anyMatch(landing))) {
+            pause();
         }
     }
 
@@ -460,7 +449,7 @@ public final class Experiment {
         for (DroneRun r : runs) {
             double rate = r.drone.vehicleClockRate();
             if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
-                event(String.format(Locale.ROOT, "warning: drone %d ran at %.2f of the simulation clock "
+                warn(String.format(Locale.ROOT, "drone %d ran at %.2f of the simulation clock "
                         + "(speed-up %.1f asked, about %.1f delivered): %s", r.id, rate, config.speedup(),
                         rate * config.speedup(), backend.ownClock()
                                 ? "its times are read from its own clock, but the drones no longer shared one "
@@ -475,6 +464,10 @@ public final class Experiment {
         if (stop.isPresent()) {
             throw new RunAbort(stop.get(), true);
         }
+        String fatal = avoidance.fatal();
+        if (fatal != null) {
+            throw new RunAbort(fatal);
+        }
         for (DroneRun r : runs) {
             CompletableFuture<String> died = r.vehicle.died();
             if (died.isDone()) {
@@ -486,20 +479,16 @@ public final class Experiment {
         }
     }
 
-    /** Lets time pass until something may have changed: the next instant on virtual time, a nudge or a wake-up. */
-    private void pause() throws RunAbort {
-        try {
-            scheduler.idle(notifier, WAKE_MS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new RunAbort("interrupted");
-        }
+    /** Lets the next instant's events run (paced: no earlier than their wall deadline). */
+    private void pause() {
+        scheduler.idle();
     }
 
-    private void nudge() {
-        synchronized (notifier) {
-            notifier.notifyAll();
-        }
+    /** Something went wrong that the run survives: said at once, and kept in the results. */
+    void warn(String text) {
+        String line = String.format(Locale.ROOT, "%.1f s: %s", clock.seconds(), text);
+        warnings.add(line);
+        event("warning: " + text);
     }
 
     private void enter(Phase next) {
@@ -523,7 +512,8 @@ public final class Experiment {
         for (DroneRun r : runs) {
             long end = r.landed() ? r.landedNanos() : now;
             double flight = testStartNanos < 0 ? 0 : testTimeS(end);
-            Map<String, Double> states = testStartNanos < 0 ? Map.of() : avoidance.stateTimesS(r.id, end);
+            DroneStats stats = testStartNanos < 0 ? DroneStats.NONE : avoidance.stats(r.id, end);
+            Map<String, Double> states = stats.stateTimesS();
             double own = backend.ownClock() ? r.vehicleFlightS() : Double.NaN;
             if (!Double.isNaN(own) && flight > 0) {
                 // the vehicle's own clock measured the flight; the states share it out as on the simulation clock
@@ -536,8 +526,9 @@ public final class Experiment {
             }
             testEnd = Math.max(testEnd, flight);
             drones.add(new DroneResult(r.id, r.speedMps, flight, r.landed(), r.waypointsReached(), states,
-                    avoidance.risksSolved(r.id), avoidance.emergencyLanded(r.id), r.track(),
-                    avoidance.counters(r.id, end), avoidance.failure(r.id), r.drone.resends()));
+                    (int) (long) stats.counters().getOrDefault(DroneStats.RISKS_SOLVED, 0L),
+                    avoidance.emergencyLanded(r.id), r.track(), stats.counters(), avoidance.failure(r.id),
+                    r.drone.resends()));
         }
         List<CollisionRecord> reported = collisions.stream().map(c -> new CollisionRecord(c.droneA(), c.droneB(),
                 c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0), c.distanceM())).toList();
@@ -554,7 +545,7 @@ public final class Experiment {
                 config.virtual() ? Double.NaN : config.speedup(), config.seed(),
                 outcome.label(), abortReason, testEnd, drones, reported,
                 collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM).orElse(Double.NaN),
-                avoidance.beaconStats(), configuration);
+                avoidance.beaconStats(), configuration, warnings, loop.isPaced() ? loop.pacing() : null);
     }
 
     private Map<String, String> describe() {

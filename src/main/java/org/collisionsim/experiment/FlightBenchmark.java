@@ -5,18 +5,16 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.atomic.AtomicReference;
 import java.util.concurrent.atomic.LongAdder;
-import org.collisionsim.avoidance.CollisionCheck;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.protocol.Protocol;
 import org.collisionsim.clock.ClockMode;
-import org.collisionsim.clock.ScaledClock;
-import org.collisionsim.clock.SimClock;
-import org.collisionsim.clock.SimScheduler;
-import org.collisionsim.clock.VirtualTime;
-import org.collisionsim.clock.WallScheduler;
+import org.collisionsim.clock.EventLoop;
+import org.collisionsim.link.Unrestricted;
+import org.collisionsim.vehicle.VehicleBackend;
+import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.geo.UtmPoint;
@@ -30,15 +28,12 @@ import org.collisionsim.mission.Mission;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.mission.Scenario;
 import org.collisionsim.report.RunResult;
-import org.collisionsim.vehicle.emulator.EmulatedBackend;
-import org.collisionsim.vehicle.emulator.EmulatorHost;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
-import org.collisionsim.vehicle.emulator.VirtualEmulatedBackend;
-import org.collisionsim.vehicle.VehicleBackend;
 
 /**
- * Load test of the flight path ({@code bench flight --drones N}): N emulated copters and one
- * {@link MavController}, over real UDP on the scaled clock or over in-memory links on virtual time, flown through the whole {@link Experiment} lifecycle without avoidance. The drones stand
+ * Load test of the flight path ({@code bench flight --drones N}): N emulated copters (or SITL processes) and one
+ * {@link MavController}, assembled as every run is ({@link RunAssembly}) on virtual time or paced, flown through the
+ * whole {@link Experiment} lifecycle without avoidance. The drones stand
  * on a line {@value #SPACING_M} m apart and fly north and back at {@value #ALTITUDE_M} m, at 5 to 10 m/s, on legs
  * sized so that they are still flying when the measured window ends. The window is the first {@code window} of
  * simulated time of the test; figures are taken at its start and end (see docs/performance.md).
@@ -66,10 +61,10 @@ public final class FlightBenchmark {
      * @param windowWallS         wall seconds of that window
      * @param realTimeRatio       position reports the controller received per drone per simulated second, divided
      *                            by the stream rate asked for
-     * @param emulatorRatio       simulated time the emulated copters advanced over the clock's simulated time
-     *                            (1 by construction on virtual time); on SITL the vehicles' own clock rate
-     * @param emulatorBusyPercent wall time the emulator thread spent in physics ticks, percent of the window
-     *                            (NaN on virtual time: there is no emulator thread)
+     * @param emulatorRatio       simulated time the vehicles advanced over the run's simulated time: 1 by
+     *                            construction for the emulator, which runs on the run's loop; on SITL the
+     *                            vehicles' own clock rate
+     * @param lagWallS            paced: the longest an event ran after its wall deadline (NaN on virtual time)
      * @param processCpuPercent   CPU of the whole process, percent of one core
      * @param rssBaselineBytes    resident memory before anything was started (the JVM alone); -1 unknown
      * @param rssBytes            resident memory at the end of the window; -1 unknown
@@ -79,7 +74,7 @@ public final class FlightBenchmark {
      *                            emulator, which runs in this process)
      */
     public record Result(int drones, ClockMode clock, double speedup, String outcome, String abortReason, double windowSimS,
-                         double windowWallS, double realTimeRatio, double emulatorRatio, double emulatorBusyPercent,
+                         double windowWallS, double realTimeRatio, double emulatorRatio, double lagWallS,
                          double processCpuPercent, long rssBaselineBytes, long rssBytes, double telemetryPerSecond,
                          long framesDropped, double vehiclesCpuPercent) {
 
@@ -139,35 +134,19 @@ public final class FlightBenchmark {
 
     public Result run() throws IOException, InputException {
         long rssBaseline = ProcessSample.currentRssBytes();
-        boolean virtual = clock == ClockMode.VIRTUAL;
-        MavControllerConfig mavConfig = MavControllerConfig.defaults();
-        MediumConfig medium = MediumConfig.defaults();
         ExperimentConfig config = ExperimentConfig.defaults(drones, speedup, ALTITUDE_M, 1).withRecordTracks(false)
                 .withClock(clock);
-        EmulatorOptions emulator = EmulatorOptions.arduCopter357().withGpsWarmup(GPS_WARMUP);
-        try (SimScheduler scheduler = virtual ? new VirtualTime()
-                     : new WallScheduler(new ScaledClock(speedup), "sim-tasks", 2);
-             CallbackGuard guard = new CallbackGuard(Runner.CALLBACK_LIMIT, !virtual);
-             VehicleBackend backend = vehicles != null ? vehicles.sitl(speedup) : virtual
-                     ? new VirtualEmulatedBackend(scheduler, emulator, Runner.MAVLINK_LATENCY)
-                     : new EmulatedBackend(scheduler.clock(), emulator);
-             MavController controller = new MavController(scheduler.clock(), mavConfig)) {
-            if (virtual) {
-                controller.startVirtual(scheduler);
-            } else {
-                controller.start();
-            }
-            SimClock simClock = scheduler.clock();
-            Meter meter = new Meter(simClock, scheduler, controller,
-                    backend instanceof EmulatedBackend e ? e.host() : null);
-            Scenario scenario = scenario(drones, window);
-            Avoidance none = new PluginAvoidance(none(), null, scheduler, Utm.containing(ORIGIN),
-                    Runner.uploads(scenario, drones), meter, guard);
-            Experiment experiment = new Experiment(scenario, config, simClock, scheduler, backend,
-                    controller, none, CollisionCheck.of(medium), medium.collisionCheckPeriod(),
-                    Experiment.CollisionPolicy.RECORD, meter, RunControl.automatic());
-            RunResult run = experiment.run();
-            return meter.result(run, rssBaseline, mavConfig.streamRateHz());
+        RunSpec spec = new RunSpec(scenario(drones, window), vehicles == null ? EmulatedBackend.NAME : SitlBackend.NAME,
+                config, null, null, null, none(), MediumConfig.defaults(), new Unrestricted(),
+                Experiment.CollisionPolicy.RECORD);
+        RunAssembly.check(spec);
+        Meter meter = new Meter();
+        Runner.Backends backends = (s, loop) -> vehicles != null ? vehicles.sitl(speedup)
+                : Runner.emulator(s, loop, EmulatorOptions.arduCopter357().withGpsWarmup(GPS_WARMUP));
+        try (RunAssembly run = new RunAssembly(spec, backends, meter, RunControl.automatic())) {
+            meter.attach(run.loop(), run.controller());
+            RunResult result = run.experiment().run();
+            return meter.result(result, rssBaseline, MavControllerConfig.defaults().streamRateHz());
         }
     }
 
@@ -204,12 +183,9 @@ public final class FlightBenchmark {
         return new GeoPoint(p.latDeg(), p.lonDeg(), ALTITUDE_M);
     }
 
-    /**
-     * The figures at one instant; {@code loop} null on virtual time and on SITL, {@code vehicleRate} the SITL
-     * vehicles' mean clock rate so far (NaN on the emulator).
-     */
-    private record Sample(ProcessSample process, long simNanos, long positions, MavStats mav,
-                          EmulatorHost.LoopStats loop, double vehicleRate, long vehiclesCpuNanos) {
+    /** The figures at one instant; {@code vehicleRate} the SITL vehicles' mean clock rate so far (NaN on the emulator). */
+    private record Sample(ProcessSample process, long simNanos, long positions, MavStats mav, double vehicleRate,
+                          long vehiclesCpuNanos) {
     }
 
     /** Counts position reports per drone: each GLOBAL_POSITION_INT stamps the state with a new time. */
@@ -235,21 +211,20 @@ public final class FlightBenchmark {
      * {@code window} later (or when the test ends, if sooner).
      */
     private final class Meter extends ForwardingListener {
-        private final SimClock clock;
-        private final SimScheduler scheduler;
-        private final MavController controller;
-        private final EmulatorHost host;
         private final LongAdder positions = new LongAdder();
-        private final AtomicReference<Sample> start = new AtomicReference<>();
-        private final AtomicReference<Sample> end = new AtomicReference<>();
+        private EventLoop loop;
+        private MavController controller;
+        private Sample start;
+        private Sample end;
 
-        /** @param host the emulator's socket host, null on virtual time */
-        Meter(SimClock clock, SimScheduler scheduler, MavController controller, EmulatorHost host) {
+        Meter() {
             super(listener);
-            this.clock = clock;
-            this.scheduler = scheduler;
-            this.controller = controller;
-            this.host = host;
+        }
+
+        /** What it measures: given once the run is assembled, before it flies. */
+        void attach(EventLoop runLoop, MavController runController) {
+            loop = runLoop;
+            controller = runController;
         }
 
         @Override
@@ -258,8 +233,8 @@ public final class FlightBenchmark {
             switch (phase) {
                 case READY_TO_FLY -> controller.drones().forEach(d -> d.addListener(new PositionCounter(positions)));
                 case TEST_IN_PROGRESS -> {
-                    start.set(sample());
-                    scheduler.after(window, this::finish);
+                    start = sample();
+                    loop.after(window, this::finish);
                 }
                 case TEST_FINISHED, SHUTTING_DOWN -> finish();
                 default -> {
@@ -268,14 +243,14 @@ public final class FlightBenchmark {
         }
 
         private void finish() {
-            if (start.get() != null) {
-                end.compareAndSet(null, sample());
+            if (start != null && end == null) {
+                end = sample();
             }
         }
 
         private Sample sample() {
-            return new Sample(ProcessSample.now(), clock.nanos(), positions.sum(), controller.stats(),
-                    host == null ? null : host.loopStats(), vehicles == null ? Double.NaN : meanVehicleClockRate(),
+            return new Sample(ProcessSample.now(), loop.nanos(), positions.sum(), controller.stats(),
+                    vehicles == null ? Double.NaN : meanVehicleClockRate(),
                     vehicles == null ? 0 : ProcessSample.descendantsCpuNanos());
         }
 
@@ -286,8 +261,8 @@ public final class FlightBenchmark {
         }
 
         Result result(RunResult run, long rssBaseline, int streamRateHz) {
-            Sample a = start.get();
-            Sample b = end.get();
+            Sample a = start;
+            Sample b = end;
             if (a == null || b == null) {
                 return new Result(drones, FlightBenchmark.this.clock, speedup, run.outcome(), run.abortReason(), 0, 0, Double.NaN, Double.NaN,
                         Double.NaN, Double.NaN, rssBaseline, ProcessSample.currentRssBytes(), Double.NaN, 0, Double.NaN);
@@ -295,13 +270,11 @@ public final class FlightBenchmark {
             double simS = (b.simNanos - a.simNanos) / 1e9;
             double wallS = (b.process.wallNanos() - a.process.wallNanos()) / 1e9;
             double ratio = (b.positions - a.positions) / (drones * simS * streamRateHz);
-            double emulatorRatio = vehicles != null ? b.vehicleRate
-                    : host == null ? 1 : (b.loop.advancedSimNanos() - a.loop.advancedSimNanos()) / 1e9 / simS;
-            double busy = host == null ? Double.NaN
-                    : 100.0 * (b.loop.busyWallNanos() - a.loop.busyWallNanos()) / 1e9 / wallS;
+            double emulatorRatio = vehicles != null ? b.vehicleRate : 1;
+            double lag = loop.isPaced() ? loop.pacing().maxLagWallS() : Double.NaN;
             return new Result(drones, FlightBenchmark.this.clock,
                     FlightBenchmark.this.clock == ClockMode.VIRTUAL ? simS / wallS : speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
-                    busy, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),
+                    lag, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),
                     (b.mav.received() - a.mav.received()) / wallS, b.mav.dropped() - a.mav.dropped(),
                     vehicles == null ? Double.NaN : 100.0 * (b.vehiclesCpuNanos - a.vehiclesCpuNanos) / 1e9 / wallS);
         }

@@ -7,7 +7,7 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.ConcurrentHashMap;
+import java.util.function.Function;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.Utm;
@@ -21,9 +21,10 @@ import org.collisionsim.report.BeaconStats;
 
 /**
  * A protocol plug-in in a run: one {@link DroneProtocol} per drone, made once every drone has a GPS fix, each with
- * its own {@link Strand} of callbacks, its radio on the medium it is given (none when the protocol uses no radio),
- * its timers and orders. A plug-in that throws or blocks on a drone is reported once and stops on that
- * drone only. A drone the protocol never started on, or failed on, reports nothing.
+ * its radio on the medium it is given (none when the protocol uses no radio), its timers and orders, its callbacks
+ * run on the run's event loop. A plug-in that throws on a drone is reported once and stops on that drone only; one
+ * that loops or blocks is caught by the {@link CallbackWatchdog} and voids the run ({@link #fatal()}). A drone the
+ * protocol never started on, or failed on, reports nothing.
  */
 public final class PluginAvoidance implements Avoidance {
 
@@ -33,28 +34,27 @@ public final class PluginAvoidance implements Avoidance {
     private final Utm utm;
     private final Map<Integer, List<MissionItem>> uploads;
     private final ExperimentListener listener;
-    private final CallbackGuard guard;
+    private final CallbackWatchdog watchdog;
     private final List<PluginDrone> drones = new ArrayList<>();
-    /** The same, by drone id: the experiment thread asks about drones at its wake-ups. */
     private final Map<Integer, PluginDrone> byId = new HashMap<>();
-    private final Map<Integer, String> failures = new ConcurrentHashMap<>();
+    private final Map<Integer, String> failures = new HashMap<>();
     private boolean closed;
 
     /**
      * @param medium  where the radios meet (e.g. the Broker, bound before the vehicles boot so a taken port fails
      *                at once), or null when the protocol uses no radio; its owner closes it
      * @param uploads the mission each drone flies, as uploaded (seq 0 home), by drone id
-     * @param guard   runs the plug-in's callbacks; its owner closes it after the results are built
+     * @param watchdog watches the plug-in's callbacks; its owner closes it
      */
     PluginAvoidance(Protocol protocol, RadioMedium medium, SimScheduler scheduler, Utm utm,
-                           Map<Integer, List<MissionItem>> uploads, ExperimentListener listener, CallbackGuard guard) {
+                    Map<Integer, List<MissionItem>> uploads, ExperimentListener listener, CallbackWatchdog watchdog) {
         this.protocol = protocol;
         this.medium = medium;
         this.scheduler = scheduler;
         this.utm = utm;
         this.uploads = Map.copyOf(uploads);
         this.listener = listener;
-        this.guard = guard;
+        this.watchdog = watchdog;
     }
 
     @Override
@@ -79,16 +79,16 @@ public final class PluginAvoidance implements Avoidance {
     }
 
     @Override
-    public synchronized void start(List<Drone> fleet) {
+    public void start(List<Drone> fleet) {
         try {
             for (Drone d : fleet) {
                 RadioMedium.DroneRadio radio = medium == null ? null : medium.open(d.id(),
                         PluginDrone.position(d, utm));
-                Strand strand = guard.strand(why -> failed(d.id(), why));
-                PluginDrone p = new PluginDrone(d, uploads.get(d.id()), utm, scheduler, strand, radio, listener);
+                PluginDrone p = new PluginDrone(d, uploads.get(d.id()), utm, scheduler, radio, listener, watchdog,
+                        protocol.name(), why -> failed(d.id(), why));
                 drones.add(p);
                 byId.put(d.id(), p);
-                p.submit("start", () -> {
+                p.call("start", () -> {
                     p.instance = protocol.create(p);
                     p.instance.start();
                 });
@@ -103,68 +103,54 @@ public final class PluginAvoidance implements Avoidance {
         String line = "protocol " + protocol.name() + " " + why + "; it no longer runs on this drone";
         failures.put(droneId, line);
         listener.event("drone " + droneId + ": " + line, scheduler.clock().seconds());
-        PluginDrone p = byId(droneId);
+        PluginDrone p = byId.get(droneId);
         if (p != null) {
             p.close();
         }
     }
 
-    private synchronized PluginDrone byId(int droneId) {
-        return byId.get(droneId);
-    }
-
     @Override
-    public synchronized void testStarted(long simNanos) {
+    public void testStarted(long simNanos) {
         if (!closed) {
             drones.forEach(p -> {
                 p.testStarted(simNanos);
-                p.submit("testStarted", () -> p.instance.testStarted());
+                p.call("testStarted", () -> p.instance.testStarted());
             });
         }
     }
 
-    /** Asks the drone's protocol on its strand; the fallback when it never started or failed. */
-    private <T> T ask(int droneId, String what, java.util.function.Function<DroneProtocol, T> question, T fallback) {
-        PluginDrone p = byId(droneId);
+    /** Asks the drone's protocol; the fallback when it never started or failed. */
+    private <T> T ask(int droneId, String what, Function<DroneProtocol, T> question, T fallback) {
+        PluginDrone p = byId.get(droneId);
         if (p == null) {
             return fallback;
         }
-        return p.strand().query(what, () -> {
+        return p.query(what, () -> {
             DroneProtocol instance = p.instance;
             return instance == null ? fallback : question.apply(instance);
-        }, fallback, guard.limit());
+        }, fallback);
     }
 
-    private DroneStats stats(int droneId, long untilNanos) {
+    @Override
+    public DroneStats stats(int droneId, long untilNanos) {
         return ask(droneId, "stats", d -> d.stats(untilNanos), DroneStats.NONE);
     }
 
     @Override
-    public Map<String, Double> stateTimesS(int droneId, long untilNanos) {
-        return stats(droneId, untilNanos).stateTimesS();
-    }
-
-    @Override
-    public Map<String, Long> counters(int droneId, long untilNanos) {
-        return stats(droneId, untilNanos).counters();
-    }
-
-    @Override
-    public int risksSolved(int droneId) {
-        // The counter does not depend on the end time.
-        return (int) (long) stats(droneId, scheduler.clock().nanos()).counters()
-                .getOrDefault(DroneStats.RISKS_SOLVED, 0L);
+    public String fatal() {
+        String verdict = watchdog.verdict();
+        return verdict == null ? null : verdict + "; the run is void";
     }
 
     @Override
     public boolean isHolding(int droneId) {
-        PluginDrone p = byId(droneId);
+        PluginDrone p = byId.get(droneId);
         return p != null && p.holding();
     }
 
     @Override
     public boolean emergencyLanded(int droneId) {
-        PluginDrone p = byId(droneId);
+        PluginDrone p = byId.get(droneId);
         return p != null && p.emergencyLanded();
     }
 
@@ -184,34 +170,24 @@ public final class PluginAvoidance implements Avoidance {
             return BeaconStats.NONE;
         }
         BeaconExchange.Stats s = medium.stats();
-        long sent;
-        synchronized (this) {
-            sent = drones.stream().mapToLong(PluginDrone::radioSent).sum();
-        }
+        long sent = drones.stream().mapToLong(PluginDrone::radioSent).sum();
         return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign());
     }
 
     /** The test is over: every drone's last callback, then its timers and radio stop. */
     @Override
     public void close() {
-        List<PluginDrone> all;
-        synchronized (this) {
-            if (closed) {
-                return;
-            }
-            closed = true;
-            all = List.copyOf(drones);
+        if (closed) {
+            return;
         }
-        for (PluginDrone p : all) {
+        closed = true;
+        for (PluginDrone p : drones) {
             p.closeOrders();
-            p.submit("testFinished", () -> {
+            p.call("testFinished", () -> {
                 if (p.instance != null) {
                     p.instance.testFinished();
                 }
             });
-        }
-        for (PluginDrone p : all) {
-            p.strand().query("testFinished", () -> true, false, guard.limit()); // waits for it
             p.close();
         }
     }

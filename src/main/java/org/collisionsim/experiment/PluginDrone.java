@@ -3,15 +3,15 @@ package org.collisionsim.experiment;
 import java.nio.ByteBuffer;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.CompletionStage;
-import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeoutException;
-import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.GeoPoint;
@@ -32,9 +32,11 @@ import org.collisionsim.protocol.Timer;
 import org.collisionsim.protocol.Waypoint;
 
 /**
- * What the engine gives a plug-in on one drone ({@link DroneContext}): its telemetry, timers and order outcomes
- * delivered on the drone's {@link Strand}, its radio. The plug-in sees only the interface: nothing here reaches it
- * but API types.
+ * What the engine gives a plug-in on one drone ({@link DroneContext}): its telemetry, timers and order outcomes,
+ * its radio. Every callback runs on the run's event loop, one at a time: one that would start inside another (an
+ * order refused at once, say) is queued at the same instant instead. The first callback that throws fails the
+ * plug-in on this drone: it is reported once and gets no callback after. The plug-in sees only the interface:
+ * nothing here reaches it but API types.
  */
 final class PluginDrone implements DroneContext {
 
@@ -56,38 +58,44 @@ final class PluginDrone implements DroneContext {
     private final List<Waypoint> mission;
     private final int missionItems;
     private final SimScheduler scheduler;
-    private final Strand strand;
     private final RadioMedium.DroneRadio radio;
     private final ExperimentListener listener;
-    private final Set<ScheduledFuture<?>> timers = ConcurrentHashMap.newKeySet();
-    private volatile boolean closed;
-    private volatile long testStartNanos = -1;
+    private final CallbackWatchdog watchdog;
+    /** Names the plug-in and the drone in the watchdog's verdict. */
+    private final String label;
+    /** Gets the one line saying why the plug-in failed here, once. */
+    private final Consumer<String> onFailure;
+    private final Set<ScheduledFuture<?>> timers = new HashSet<>();
+    private boolean closed;
+    private boolean failed;
+    private boolean inCallback;
+    private long testStartNanos = -1;
     /** Set before the plug-in's testFinished: from then on its orders are refused (the engine lands the drone). */
-    private volatile boolean ordersClosed;
+    private boolean ordersClosed;
     /**
      * The last order given: the next starts once it has ended. Orders are chains (AUTO then release control; take
      * control then LOITER): a resume and a stop given in one step would otherwise interleave and end in LOITER
      * without throttle, sinking.
      */
     private CompletableFuture<CommandResult> lastOrder = CompletableFuture.completedFuture(CommandResult.OK);
-    /** Set on the strand once the factory made it; null before, or when that failed. */
-    volatile DroneProtocol instance;
-    /**
-     * What the protocol answered after its latest callback: its state changes in its callbacks only, so the
-     * experiment thread, which asks at every wake-up, reads these instead of queueing a question.
-     */
-    private volatile boolean holding;
-    private volatile boolean emergencyLanded;
+    /** Set by the start callback once the factory made it; null before, or when that failed. */
+    DroneProtocol instance;
+    /** What the protocol answered after its latest callback: its state changes in its callbacks only. */
+    private boolean holding;
+    private boolean emergencyLanded;
 
     /** @param radio null for a protocol without one */
-    PluginDrone(Drone drone, List<MissionItem> upload, Utm utm, SimScheduler scheduler, Strand strand,
-                RadioMedium.DroneRadio radio, ExperimentListener listener) {
+    PluginDrone(Drone drone, List<MissionItem> upload, Utm utm, SimScheduler scheduler, RadioMedium.DroneRadio radio,
+                ExperimentListener listener, CallbackWatchdog watchdog, String protocolName,
+                Consumer<String> onFailure) {
         this.drone = drone;
         this.utm = utm;
         this.scheduler = scheduler;
-        this.strand = strand;
         this.radio = radio;
         this.listener = listener;
+        this.watchdog = watchdog;
+        this.label = "protocol " + protocolName + " on drone " + drone.id();
+        this.onFailure = onFailure;
         List<Waypoint> route = new ArrayList<>();
         for (int seq = 0; seq < upload.size(); seq++) {
             MissionItem item = upload.get(seq);
@@ -99,25 +107,55 @@ final class PluginDrone implements DroneContext {
         this.missionItems = upload.size();
     }
 
-    Strand strand() {
-        return strand;
+    /** Runs a callback of the plug-in, then notes its answers to the experiment's questions. */
+    void call(String what, Runnable callback) {
+        query(what, () -> {
+            callback.run();
+            return null;
+        }, null);
     }
 
-    /** Runs a callback of the plug-in on its strand, then notes its answers to the experiment's questions. */
-    void submit(String what, Runnable callback) {
-        strand.submit(what, () -> {
-            callback.run();
+    /** Runs a question (or callback) of the plug-in's; the fallback when it has failed, or fails now. */
+    <T> T query(String what, Supplier<T> question, T fallback) {
+        if (failed) {
+            return fallback;
+        }
+        if (inCallback) {
+            // one callback at a time: this one runs right after the current one, at the same instant
+            scheduler.execute(() -> query(what, question, fallback));
+            return fallback;
+        }
+        inCallback = true;
+        watchdog.enter(label + ", in " + what);
+        try {
+            T answer = question.get();
             DroneProtocol p = instance;
             if (p != null) {
                 holding = p.holding();
                 emergencyLanded = p.emergencyLanded();
             }
-        });
+            return answer;
+        } catch (RuntimeException | Error e) {
+            fail("threw " + e + " in " + what);
+            return fallback;
+        } finally {
+            watchdog.exit();
+            inCallback = false;
+        }
+    }
+
+    boolean failed() {
+        return failed;
+    }
+
+    private void fail(String why) {
+        failed = true;
+        onFailure.accept(why);
     }
 
     /** Whether the protocol holds the drone out of its mission, as of its latest callback. */
     boolean holding() {
-        return !strand.failed() && holding;
+        return !failed && holding;
     }
 
     boolean emergencyLanded() {
@@ -181,45 +219,27 @@ final class PluginDrone implements DroneContext {
 
     @Override
     public Timer every(Duration period, Runnable task) {
-        // A period the plug-in overruns is skipped rather than queued, as a late periodic task would be.
-        AtomicBoolean queued = new AtomicBoolean();
-        AtomicBoolean cancelled = new AtomicBoolean();
-        ScheduledFuture<?> f = scheduler.every(period, () -> {
-            if (!closed && !cancelled.get() && queued.compareAndSet(false, true)) {
-                submit("timer", () -> {
-                    queued.set(false);
-                    if (!closed && !cancelled.get()) {
-                        task.run();
-                    }
-                });
-            }
-        });
-        return track(f, cancelled);
+        return track(scheduler.every(period, () -> fired(task)));
     }
 
     @Override
     public Timer after(Duration delay, Runnable task) {
-        AtomicBoolean cancelled = new AtomicBoolean();
-        ScheduledFuture<?> f = scheduler.after(delay, () -> {
-            if (!closed && !cancelled.get()) {
-                submit("timer", () -> {
-                    if (!closed && !cancelled.get()) {
-                        task.run();
-                    }
-                });
-            }
-        });
-        return track(f, cancelled);
+        return track(scheduler.after(delay, () -> fired(task)));
     }
 
-    private Timer track(ScheduledFuture<?> f, AtomicBoolean cancelled) {
+    private void fired(Runnable task) {
+        if (!closed) {
+            call("timer", task);
+        }
+    }
+
+    private Timer track(ScheduledFuture<?> f) {
         timers.removeIf(ScheduledFuture::isDone); // one-shot timers that ran
         timers.add(f);
         if (closed) {
             f.cancel(false);
         }
         return () -> {
-            cancelled.set(true);
             f.cancel(false);
             timers.remove(f);
         };
@@ -261,20 +281,17 @@ final class PluginDrone implements DroneContext {
     }
 
     /**
-     * The order's end, told on the strand: what the plug-in chains on it runs there, guarded. After the test no
+     * The order's end, told as a callback: what the plug-in chains on it runs there, guarded. After the test no
      * order goes out: a stop or resume then would fight the engine's landing.
      */
     private CompletionStage<OrderOutcome> outcome(Supplier<CompletableFuture<CommandResult>> send) {
         CompletableFuture<OrderOutcome> out = new CompletableFuture<>();
-        CompletableFuture<CommandResult> order;
-        synchronized (this) {
-            order = lastOrder.handle((r, t) -> null).thenCompose(x -> ordersClosed
-                    ? CompletableFuture.completedFuture(CommandResult.DENIED) : send.get());
-            lastOrder = order;
-        }
+        CompletableFuture<CommandResult> order = lastOrder.handle((r, t) -> null).thenCompose(x -> ordersClosed
+                ? CompletableFuture.completedFuture(CommandResult.DENIED) : send.get());
+        lastOrder = order;
         order.whenComplete((r, t) -> {
             OrderOutcome o = outcome(r, t);
-            submit("order outcome", () -> out.complete(o));
+            call("order outcome", () -> out.complete(o));
         });
         return out.minimalCompletionStage();
     }

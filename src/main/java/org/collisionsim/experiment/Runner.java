@@ -1,22 +1,10 @@
 package org.collisionsim.experiment;
 
 import java.io.IOException;
-import java.time.Duration;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.SplittableRandom;
-import org.collisionsim.avoidance.BeaconExchange;
-import org.collisionsim.avoidance.Broker;
-import org.collisionsim.avoidance.CollisionCheck;
-import org.collisionsim.clock.ScaledClock;
-import org.collisionsim.clock.SimScheduler;
-import org.collisionsim.clock.VirtualTime;
-import org.collisionsim.clock.WallScheduler;
 import org.collisionsim.geo.GeoPoint;
-import org.collisionsim.geo.Utm;
-import org.collisionsim.mavlink.MavController;
-import org.collisionsim.mavlink.MavControllerConfig;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.mission.Scenario;
@@ -24,21 +12,17 @@ import org.collisionsim.report.ProtocolStates;
 import org.collisionsim.report.ReportWriter;
 import org.collisionsim.report.RunResult;
 import org.collisionsim.vehicle.VehicleBackend;
+import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
-import org.collisionsim.vehicle.emulator.VirtualEmulatedBackend;
 import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.vehicle.vagrant.VagrantBackend;
 
-/** Assembles one run from a {@link RunSpec} (clock, backend, controller, protocol), runs it and writes its results. */
+/** Runs one {@link RunSpec} ({@link RunAssembly} puts it together) and writes its results. */
 public final class Runner {
 
     /** The SITL defaults file, in config/. */
     public static final String SITL_DEFAULTS = "sitl-defaults.param";
-    /** A plug-in callback running longer than this (wall time) is taken as blocked. */
-    static final Duration CALLBACK_LIMIT = Duration.ofSeconds(3);
-    /** A MAVLink frame's trip each way on virtual time, as over loopback UDP to a local vehicle. */
-    static final Duration MAVLINK_LATENCY = Duration.ofMillis(1);
 
     /** Makes a run's vehicle backend (tests wrap the real one to reach its vehicles). */
     interface Backends {
@@ -63,60 +47,17 @@ public final class Runner {
     /** A run whose take-off, test start and stop are decided by {@code control} (the desktop). */
     public RunResult run(RunSpec spec, ExperimentListener listener, RunControl control)
             throws InputException, IOException {
-        if (SitlBackend.NAME.equals(spec.backend()) && spec.experiment().drones() > SitlBackend.MAX_DRONES) {
-            throw new InputException("--drones: SITL flies at most " + SitlBackend.MAX_DRONES
-                    + " drones (8-bit MAVLink system ids), the scenario has " + spec.experiment().drones());
-        }
-        if (spec.experiment().gpsNoiseM() > 0 && !EmulatedBackend.NAME.equals(spec.backend())) {
-            // SITL 3.5.7's SIM_GPS_NOISE is a slow sine on the altitude only (docs/batteries.md)
-            throw new InputException("--gps-noise: the built-in emulator's; a " + spec.backend()
-                    + " vehicle's GPS is its own (SITL 3.5.7 has no horizontal GPS noise)");
-        }
+        RunAssembly.check(spec);
         ReportWriter.checkWritable(spec.outDir()); // before anything flies, not after the flight
-        boolean virtual = spec.experiment().virtual();
-        if (virtual && !EmulatedBackend.NAME.equals(spec.backend())) {
-            throw new InputException("--clock virtual: only the built-in emulator runs on virtual time; "
-                    + spec.backend() + " vehicles keep their own time (use --clock scaled)");
-        }
-        if (!virtual && !spec.experiment().mavlinkFaults().none()) {
-            throw new InputException("--mavlink-fault: faults are injected on virtual time's in-memory links "
-                    + "(the emulator's default clock); not with --clock scaled or --speedup");
-        }
-        BeaconExchange exchange = new BeaconExchange(spec.link(), new SplittableRandom(spec.experiment().seed()));
-        try (SimScheduler scheduler = virtual ? new VirtualTime()
-                     : new WallScheduler(new ScaledClock(spec.experiment().speedup()), "sim-tasks", 2);
-             // Bound before any vehicle boots, so a taken port fails at once; null for a protocol without radio.
-             Broker broker = spec.protocol().usesRadio() && !virtual
-                     ? Broker.start(spec.medium().brokerAddress(), exchange, scheduler.clock()) : null;
-             CallbackGuard guard = new CallbackGuard(CALLBACK_LIMIT, !virtual);
-             VehicleBackend backend = backends.create(spec, scheduler);
-             MavController controller = new MavController(scheduler.clock(),
-                     MavControllerConfig.defaults().withUdpBind(spec.vehicles().controllerUdp()))) {
-            if (virtual) {
-                controller.startVirtual(scheduler);
-            } else {
-                controller.start();
-            }
-            RadioMedium medium = !spec.protocol().usesRadio() ? null
-                    : virtual ? new MemoryMedium(exchange, scheduler.clock()) : new BrokerMedium(broker);
-            Utm utm = Utm.containing(spec.scenario().mission(1).start());
-            Avoidance avoidance = new PluginAvoidance(spec.protocol(), medium, scheduler, utm, uploads(spec),
-                    listener, guard);
-            Experiment experiment = new Experiment(spec.scenario(), spec.experiment(), scheduler.clock(), scheduler,
-                    backend, controller, avoidance, CollisionCheck.of(spec.medium()),
-                    spec.medium().collisionCheckPeriod(), spec.collisions(), listener, control);
-            RunResult result = experiment.run();
+        try (RunAssembly run = new RunAssembly(spec, backends, listener, control)) {
+            RunResult result = run.experiment().run();
             writer.write(result, routes(spec), spec.outDir());
-            Map<Integer, List<ProtocolStates.Change>> states = experiment.protocolStates();
+            Map<Integer, List<ProtocolStates.Change>> states = run.experiment().protocolStates();
             if (!states.isEmpty()) {
                 ProtocolStates.write(states, spec.outDir()); // the replay colours drones by them
             }
             return result;
         }
-    }
-
-    private static Map<Integer, List<MissionItem>> uploads(RunSpec spec) {
-        return uploads(spec.scenario(), spec.experiment().drones());
     }
 
     /** The mission of each of the first {@code drones} drones, as uploaded, by id. */
@@ -137,15 +78,10 @@ public final class Runner {
     }
 
     static VehicleBackend backend(RunSpec spec, SimScheduler scheduler) throws InputException {
-        EmulatorOptions emulator = EmulatorOptions.arduCopter357().withWind(spec.experiment().wind(),
-                spec.experiment().seed()).withGpsNoise(spec.experiment().gpsNoiseM());
         return switch (spec.backend()) {
-            case EmulatedBackend.NAME -> spec.experiment().virtual()
-                    ? new VirtualEmulatedBackend(scheduler, emulator, MAVLINK_LATENCY,
-                            spec.experiment().mavlinkFaults(), spec.experiment().seed())
-                    : new EmulatedBackend(scheduler.clock(), emulator);
-            case SitlBackend.NAME -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS), spec.outDir(),
-                    spec.experiment().speedup(), spec.experiment().wind(), spec.vehicles().mavproxy());
+            case EmulatedBackend.NAME -> emulator(spec, scheduler, EmulatorOptions.arduCopter357());
+            case SitlBackend.NAME -> new SitlBackend(spec.sitlBinary(), spec.configDir().resolve(SITL_DEFAULTS),
+                    spec.outDir(), spec.experiment().speedup(), spec.experiment().wind(), spec.vehicles().mavproxy());
             case VagrantBackend.NAME -> {
                 if (spec.vehicles().vagrant() == null) {
                     throw new InputException("--backend vagrant: give the folder of drone VMs with --vm-dir DIR");
@@ -156,5 +92,13 @@ public final class Runner {
             default -> throw new InputException("--backend: unknown backend '" + spec.backend()
                     + "' (emulated, sitl, vagrant)");
         };
+    }
+
+    /** The built-in emulator with the run's wind, GPS noise and MAVLink faults, on its event loop. */
+    static EmulatedBackend emulator(RunSpec spec, SimScheduler scheduler, EmulatorOptions base) {
+        EmulatorOptions options = base.withWind(spec.experiment().wind(), spec.experiment().seed())
+                .withGpsNoise(spec.experiment().gpsNoiseM());
+        return new EmulatedBackend(scheduler, options, RunAssembly.MAVLINK_LATENCY, spec.experiment().mavlinkFaults(),
+                spec.experiment().seed());
     }
 }

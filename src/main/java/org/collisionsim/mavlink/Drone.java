@@ -64,6 +64,12 @@ public final class Drone {
     /** Above this, or climbing faster than that, the drone has left the ground (a take-off under way). */
     private static final double AIRBORNE_M = 0.1;
     private static final double CLIMBING_MPS = 0.2;
+    /**
+     * A vehicle outside the JVM is declared silent only after this much wall time without a frame, too: a host
+     * starved of CPU (the vehicle's process, or this one) must not turn a healthy vehicle into a lost one, whatever
+     * the speed-up.
+     */
+    private static final long SILENCE_WALL_FLOOR_NANOS = 3_000_000_000L;
     /** Whole mission transfers (clear, upload, read-back) tried before the setup fails. */
     private static final int MISSION_TRANSFERS = 4;
 
@@ -71,6 +77,9 @@ public final class Drone {
     private final SimClock clock;
     private final MavControllerConfig config;
     private final Consumer<byte[]> transport;
+    /** Over a socket: its silence is also measured in wall time ({@link #SILENCE_WALL_FLOOR_NANOS}). */
+    private final boolean overSocket;
+    private final Consumer<String> warnings;
     private final MavCodec codec = new MavCodec(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID,
             MavCodec.Version.V1, READS);
     private final CommandTracker tracker;
@@ -97,16 +106,24 @@ public final class Drone {
     /** Set by the first LAND: no later order may take the drone out of it (a stop's LOITER queued behind). */
     private volatile boolean landing;
     private volatile long lastPacketNanos = -1;
+    private volatile long lastPacketWallNanos;
     private long streamRequestNanos = -1;
     private long lastOverrideNanos = Long.MIN_VALUE / 2; // "long ago", without overflow in now - last
     private long lastGcsHeartbeatNanos = Long.MIN_VALUE / 2;
 
-    /** @param transport writes one encoded frame to the drone (called on the I/O thread) */
-    Drone(int id, SimClock clock, MavControllerConfig config, Consumer<byte[]> transport) {
+    /**
+     * @param transport  writes one encoded frame to the drone
+     * @param overSocket the vehicle is outside the JVM (SITL, a VM, MAVProxy)
+     * @param warnings   where what goes wrong without failing an order is said
+     */
+    Drone(int id, SimClock clock, MavControllerConfig config, Consumer<byte[]> transport, boolean overSocket,
+          Consumer<String> warnings) {
         this.id = id;
         this.clock = clock;
         this.config = config;
         this.transport = transport;
+        this.overSocket = overSocket;
+        this.warnings = warnings;
         this.tracker = new CommandTracker(clock, config.commandTimeout(), config.retries());
     }
 
@@ -125,7 +142,13 @@ public final class Drone {
 
     /** Whether the drone, once online, has sent nothing for the link timeout: it is lost. */
     public boolean silent() {
-        return online() && clock.nanos() - lastPacketNanos > config.linkTimeout().toNanos();
+        return online() && quietSinceLastFrame();
+    }
+
+    /** The link timeout has passed without a frame, on the run's clock and, over a socket, on the wall clock too. */
+    private boolean quietSinceLastFrame() {
+        return clock.nanos() - lastPacketNanos > config.linkTimeout().toNanos()
+                && (!overSocket || System.nanoTime() - lastPacketWallNanos > SILENCE_WALL_FLOOR_NANOS);
     }
 
     /** The last STATUSTEXT the drone sent (e.g. why it refused to arm), or "". */
@@ -183,7 +206,7 @@ public final class Drone {
                 CommandOrder.CMD_COMPONENT_ARM_DISARM, config.armRetryWindow(), 1));
         return f.whenComplete((r, e) -> {
             if (r == CommandResult.DENIED || r == CommandResult.FAILED || r == CommandResult.UNSUPPORTED) {
-                System.err.println("warning: drone " + id + " refused to arm (" + r + "): " + lastStatusText);
+                warnings.accept("drone " + id + " refused to arm (" + r + "): " + lastStatusText);
             }
         });
     }
@@ -340,14 +363,14 @@ public final class Drone {
             return read.result();
         }
         if (read.items().size() != sent.size()) {
-            System.err.println("warning: drone " + id + " holds " + read.items().size() + " mission items, "
-                    + sent.size() + " were sent");
+            warnings.accept("drone " + id + " holds " + read.items().size() + " mission items, " + sent.size()
+                    + " were sent");
             return CommandResult.FAILED;
         }
         for (int seq = 1; seq < sent.size(); seq++) {
             if (!MissionMessages.sameItem(sent.get(seq), read.items().get(seq))) {
-                System.err.println("warning: drone " + id + " mission item " + seq + " reads back as "
-                        + read.items().get(seq) + ", sent " + sent.get(seq));
+                warnings.accept("drone " + id + " mission item " + seq + " reads back as " + read.items().get(seq)
+                        + ", sent " + sent.get(seq));
                 return CommandResult.FAILED;
             }
         }
@@ -391,6 +414,9 @@ public final class Drone {
                 targetComponent = message.getOriginComponentId();
             }
             lastPacketNanos = clock.nanos();
+            if (overSocket) {
+                lastPacketWallNanos = System.nanoTime();
+            }
             handleTelemetry(payload);
             drainRequests();
             tracker.onPacket(payload, link);
@@ -421,7 +447,7 @@ public final class Drone {
         if (!state.hasPosition() && now - streamRequestNanos >= STREAM_RETRY_NANOS) {
             requestStreams();
         }
-        if (now - lastPacketNanos > config.linkTimeout().toNanos() && !tracker.idle()) {
+        if (quietSinceLastFrame() && !tracker.idle()) {
             tracker.failAll(CommandResult.LINK_LOST);
         }
     }
@@ -549,7 +575,7 @@ public final class Drone {
             try {
                 call.accept(l);
             } catch (RuntimeException e) {
-                System.err.println("warning: listener of drone " + id + " failed: " + e);
+                warnings.accept("listener of drone " + id + " failed: " + e);
             }
         }
     }

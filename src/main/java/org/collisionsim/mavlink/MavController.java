@@ -13,30 +13,24 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Queue;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ConcurrentLinkedQueue;
-import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.ScheduledFuture;
+import java.util.function.Consumer;
 import java.time.Duration;
-import org.collisionsim.clock.SimClock;
-import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.vehicle.MavEndpoint;
 import org.collisionsim.vehicle.MemoryLink;
 
 /**
- * The MAVLink engine (SPEC §2, §5): one I/O thread ("mavlink-io") with one NIO selector serves every drone, over
- * one UDP socket (drones told apart by their source address: every SITL is system 1) and over TCP connections
- * to SITL's 5760 + 10·n. All protocol work happens on that thread, in the {@link Drone}s. On virtual time
- * ({@link #startVirtual}) there is no thread and no socket: the drones are reached by {@link MemoryLink}s and
- * ticked by the run's schedule, through the same {@link Drone} logic.
+ * The MAVLink engine (SPEC §2, §5), on the run's {@link EventLoop}: every drone is ticked by one periodic event,
+ * and reached either by an in-memory {@link MemoryLink} (the emulator) or by sockets, which the loop polls while it
+ * waits ({@link #openSockets}): one NIO selector over one UDP socket (drones told apart by their source address:
+ * every SITL is system 1) and TCP connections to SITL's 5760 + 10·n. Both go through the same {@link Drone} logic,
+ * on the loop's thread; nothing here has a thread of its own.
  */
 public final class MavController implements AutoCloseable {
 
-    private static final long TICK_WALL_NANOS = 5_000_000L;
-    /** On virtual time the drones are ticked as often as the I/O thread ticks them in real time. */
-    private static final Duration VIRTUAL_TICK = Duration.ofNanos(TICK_WALL_NANOS);
-    private static final long SELECT_WALL_MS = 10;
+    /** How often every drone's timeouts, heartbeats and overrides are looked at. */
+    private static final Duration TICK = Duration.ofMillis(5);
     private static final long CONNECT_RETRY_WALL_NANOS = 200_000_000L;
     private static final int MAX_PENDING_TCP_BYTES = 1 << 20;
     /**
@@ -45,16 +39,16 @@ public final class MavController implements AutoCloseable {
      */
     private static final int UDP_RECEIVE_BUFFER_BYTES = 8 << 20;
 
-    private final SimClock clock;
+    private final EventLoop loop;
     private final MavControllerConfig config;
-    private final List<Drone> drones = new CopyOnWriteArrayList<>();
-    /** Per attached drone, what {@link #detach} must do on the I/O thread. */
-    private final Map<Drone, Runnable> detachers = new ConcurrentHashMap<>();
-    private final Queue<Runnable> tasks = new ConcurrentLinkedQueue<>();
-    private final AtomicLong controllerDropped = new AtomicLong();
+    private final Consumer<String> warnings;
+    private final List<Drone> drones = new ArrayList<>();
+    /** Per attached drone, what {@link #detach} must do. */
+    private final Map<Drone, Runnable> detachers = new HashMap<>();
     private final ByteBuffer readBuffer = ByteBuffer.allocate(65536);
+    private final EventLoop.IoSource io = this::poll;
+    private long controllerDropped;
 
-    // owned by the I/O thread
     private final Map<InetSocketAddress, Drone> udpBySource = new HashMap<>();
     private final Map<InetAddress, UdpPeer> udpAwaitingPort = new HashMap<>();
     /** Drones whose sender is unknown (MAVProxy in a VM or beside SITL), by the system id they must send. */
@@ -63,18 +57,25 @@ public final class MavController implements AutoCloseable {
 
     private Selector selector;
     private DatagramChannel udp;
-    private Thread thread;
-    private volatile boolean running;
-    /** Set by {@link #startVirtual}: no I/O thread, so its tasks run at once, on the run's driver thread. */
-    private boolean virtual;
+    private ScheduledFuture<?> ticks;
 
-    public MavController(SimClock clock, MavControllerConfig config) {
-        this.clock = clock;
+    /** @param warnings where what goes wrong without failing an order is said (a refused arm, a closed socket) */
+    public MavController(EventLoop loop, MavControllerConfig config, Consumer<String> warnings) {
+        this.loop = loop;
         this.config = config;
+        this.warnings = warnings;
     }
 
-    /** Binds the UDP socket and starts the I/O thread. */
-    public void start() throws IOException {
+    /** Starts ticking the drones on the loop. */
+    public void start() {
+        ticks = loop.every(TICK, this::tickAll);
+    }
+
+    /**
+     * Binds the UDP socket and has the loop poll it (and the TCP connections to come): for vehicles outside the
+     * JVM. The loop must be paced: sockets bring what real time brings.
+     */
+    public void openSockets() throws IOException {
         selector = Selector.open();
         udp = DatagramChannel.open();
         udp.configureBlocking(false);
@@ -87,28 +88,12 @@ public final class MavController implements AutoCloseable {
                     e);
         }
         udp.register(selector, SelectionKey.OP_READ);
-        running = true;
-        thread = new Thread(this::loop, "mavlink-io");
-        thread.setDaemon(true);
-        thread.start();
+        loop.addIo(io);
     }
 
-    /**
-     * Starts on virtual time: binds nothing; every drone is ticked by {@code scheduler}, and only vehicles with a
-     * {@link MavEndpoint.Memory} endpoint can be attached.
-     */
-    public void startVirtual(SimScheduler scheduler) {
-        virtual = true;
-        scheduler.every(VIRTUAL_TICK, () -> {
-            for (Drone d : drones) {
-                tick(d);
-            }
-        });
-    }
-
-    /** Where UDP vehicles must send their MAVLink; null on virtual time. */
+    /** Where UDP vehicles must send their MAVLink; null without sockets. */
     public InetSocketAddress udpAddress() {
-        if (virtual) {
+        if (udp == null) {
             return null;
         }
         try {
@@ -128,25 +113,23 @@ public final class MavController implements AutoCloseable {
         if (endpoint instanceof MavEndpoint.Memory memory) {
             return attachMemory(droneId, memory.link());
         }
-        if (virtual) {
-            throw new IllegalStateException("on virtual time a drone needs an in-memory link, not " + endpoint);
+        if (selector == null) {
+            throw new IllegalStateException("a drone on " + endpoint + " needs the controller's sockets open");
         }
         boolean anySender = endpoint.equals(new MavEndpoint.Udp(MavEndpoint.Udp.ANY_SENDER));
         InetSocketAddress address = normalize(endpoint.address());
         Drone drone;
         if (endpoint instanceof MavEndpoint.Udp) {
             UdpPeer peer = new UdpPeer(address);
-            drone = new Drone(droneId, clock, config, peer::send);
+            drone = new Drone(droneId, loop, config, peer::send, true, warnings);
             peer.drone = drone;
-            tasks.add(() -> {
-                if (anySender) {
-                    udpAwaitingSystem.put(droneId, peer);
-                } else if (address.getPort() == 0) {
-                    udpAwaitingPort.put(address.getAddress(), peer);
-                } else {
-                    udpBySource.put(address, drone);
-                }
-            });
+            if (anySender) {
+                udpAwaitingSystem.put(droneId, peer);
+            } else if (address.getPort() == 0) {
+                udpAwaitingPort.put(address.getAddress(), peer);
+            } else {
+                udpBySource.put(address, drone);
+            }
             detachers.put(drone, () -> {
                 udpAwaitingPort.values().remove(peer);
                 udpAwaitingSystem.values().remove(peer);
@@ -154,26 +137,21 @@ public final class MavController implements AutoCloseable {
             });
         } else {
             TcpPeer peer = new TcpPeer(address, System.nanoTime() + config.tcpConnectTimeout().toNanos());
-            drone = new Drone(droneId, clock, config, peer::send);
+            drone = new Drone(droneId, loop, config, peer::send, true, warnings);
             peer.drone = drone;
-            tasks.add(() -> {
-                tcpPeers.add(peer);
-                peer.connect();
-            });
+            tcpPeers.add(peer);
+            peer.connect();
             detachers.put(drone, () -> {
                 tcpPeers.remove(peer);
                 peer.closeChannel();
             });
         }
         drones.add(drone);
-        if (selector != null) {
-            selector.wakeup();
-        }
         return drone;
     }
 
     private Drone attachMemory(int droneId, MemoryLink link) {
-        Drone drone = new Drone(droneId, clock, config, link::sendToVehicle);
+        Drone drone = new Drone(droneId, loop, config, link::sendToVehicle, false, warnings);
         link.controllerReceives(frame -> receive(drone, frame, frame.length));
         detachers.put(drone, () -> link.controllerReceives(frame -> { }));
         drones.add(drone);
@@ -190,18 +168,8 @@ public final class MavController implements AutoCloseable {
             return;
         }
         drones.remove(drone);
-        Runnable detach = () -> {
-            detacher.run();
-            drone.linkLost();
-        };
-        if (virtual) {
-            detach.run();
-            return;
-        }
-        tasks.add(detach);
-        if (selector != null) {
-            selector.wakeup();
-        }
+        detacher.run();
+        drone.linkLost();
     }
 
     public List<Drone> drones() {
@@ -211,7 +179,7 @@ public final class MavController implements AutoCloseable {
     public MavStats stats() {
         long received = 0;
         long sent = 0;
-        long dropped = controllerDropped.get();
+        long dropped = controllerDropped;
         for (Drone d : drones) {
             received += d.framesReceived();
             sent += d.framesSent();
@@ -220,65 +188,56 @@ public final class MavController implements AutoCloseable {
         return new MavStats(received, sent, dropped);
     }
 
-    /** Stops the I/O thread, closes the sockets and fails every pending order with LINK_LOST. */
+    /** Stops the ticks, closes the sockets and fails every pending order with LINK_LOST. */
     @Override
     public void close() {
-        running = false;
-        if (thread != null) {
-            selector.wakeup();
-            try {
-                thread.join(2000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
+        if (ticks != null) {
+            ticks.cancel(false);
         }
+        loop.removeIo(io);
         for (TcpPeer p : tcpPeers) {
             p.closeChannel();
         }
         closeQuietly(udp);
         closeQuietly(selector);
-        for (Drone d : drones) {
+        for (Drone d : List.copyOf(drones)) {
             d.linkLost();
         }
     }
 
-    // ---------------------------------------------------------------- I/O thread
+    // ---------------------------------------------------------------- on the loop
 
-    private void loop() {
-        long nextTick = 0;
-        while (running) {
-            try {
-                for (Runnable t; (t = tasks.poll()) != null; ) {
-                    t.run();
-                }
-                selector.select(SELECT_WALL_MS);
-                for (SelectionKey key : selector.selectedKeys()) {
-                    if (!key.isValid()) {
-                        continue;
-                    }
-                    if (key.channel() == udp) {
-                        readUdp();
-                    } else {
-                        ((TcpPeer) key.attachment()).ready(key);
-                    }
-                }
-                selector.selectedKeys().clear();
-                long now = System.nanoTime();
-                if (now - nextTick >= 0) {
-                    nextTick = now + TICK_WALL_NANOS;
-                    for (TcpPeer p : tcpPeers) {
-                        p.retryConnectIfDue(now);
-                    }
-                    for (Drone d : drones) {
-                        tick(d);
-                    }
-                }
-            } catch (IOException | RuntimeException e) {
-                if (running) {
-                    System.err.println("warning: MAVLink I/O loop: " + e);
-                }
+    private void tickAll() {
+        if (!tcpPeers.isEmpty()) {
+            long now = System.nanoTime();
+            for (TcpPeer p : List.copyOf(tcpPeers)) {
+                p.retryConnectIfDue(now);
             }
         }
+        for (Drone d : List.copyOf(drones)) {
+            tick(d);
+        }
+    }
+
+    /** What the sockets hold, waiting at most {@code waitWallNanos} for it (the loop's next deadline). */
+    private boolean poll(long waitWallNanos) throws IOException {
+        int ready = waitWallNanos <= 0 ? selector.selectNow()
+                : selector.select(Math.max(1, (waitWallNanos + 999_999) / 1_000_000));
+        if (ready == 0) {
+            return false;
+        }
+        for (SelectionKey key : selector.selectedKeys()) {
+            if (!key.isValid()) {
+                continue;
+            }
+            if (key.channel() == udp) {
+                readUdp();
+            } else {
+                ((TcpPeer) key.attachment()).ready(key);
+            }
+        }
+        selector.selectedKeys().clear();
+        return true;
     }
 
     private void readUdp() throws IOException {
@@ -290,7 +249,7 @@ public final class MavController implements AutoCloseable {
             }
             Drone drone = routeUdp(source, readBuffer.array(), readBuffer.position());
             if (drone == null) {
-                controllerDropped.incrementAndGet(); // from nobody we know
+                controllerDropped++; // from nobody we know
                 continue;
             }
             receive(drone, readBuffer.array(), readBuffer.position());
@@ -313,8 +272,8 @@ public final class MavController implements AutoCloseable {
         return drone;
     }
 
-    // One drone's failure must not stop the loop. No lambda per call: this runs for every datagram.
-    private static void receive(Drone drone, byte[] data, int length) {
+    // One drone's failure must not stop the others. No lambda per call: this runs for every datagram.
+    private void receive(Drone drone, byte[] data, int length) {
         try {
             drone.receive(data, 0, length);
         } catch (RuntimeException e) {
@@ -322,7 +281,7 @@ public final class MavController implements AutoCloseable {
         }
     }
 
-    private static void tick(Drone drone) {
+    private void tick(Drone drone) {
         try {
             drone.tick();
         } catch (RuntimeException e) {
@@ -330,8 +289,8 @@ public final class MavController implements AutoCloseable {
         }
     }
 
-    private static void failed(Drone drone, RuntimeException e) {
-        System.err.println("warning: drone " + drone.id() + ": " + e);
+    private void failed(Drone drone, RuntimeException e) {
+        warnings.accept("drone " + drone.id() + ": " + e);
     }
 
     private static InetSocketAddress normalize(InetSocketAddress a) {
@@ -364,10 +323,10 @@ public final class MavController implements AutoCloseable {
         void send(byte[] frame) {
             try {
                 if (address.getPort() == 0 || udp.send(ByteBuffer.wrap(frame), address) == 0) {
-                    controllerDropped.incrementAndGet(); // port unknown yet, or socket buffer full
+                    controllerDropped++; // port unknown yet, or socket buffer full
                 }
             } catch (IOException e) {
-                controllerDropped.incrementAndGet();
+                controllerDropped++;
             }
         }
     }
@@ -418,7 +377,7 @@ public final class MavController implements AutoCloseable {
             if (now - connectDeadlineWallNanos < 0) {
                 nextAttemptWallNanos = now + CONNECT_RETRY_WALL_NANOS; // SITL may not listen yet
             } else {
-                System.err.println("warning: drone " + drone.id() + ": cannot connect to " + address + ": " + e);
+                warnings.accept("drone " + drone.id() + ": cannot connect to " + address + ": " + e);
                 drone.linkLost();
             }
         }
@@ -462,20 +421,20 @@ public final class MavController implements AutoCloseable {
         /** Once the drone is detached, whatever its connection does is expected. */
         private void warn(String what) {
             if (detachers.containsKey(drone)) {
-                System.err.println("warning: drone " + drone.id() + ": " + address + " " + what);
+                warnings.accept("drone " + drone.id() + ": " + address + " " + what);
             }
         }
 
         void send(byte[] frame) {
             if (!pending.offer(frame)) {
-                controllerDropped.incrementAndGet();
+                controllerDropped++;
                 return;
             }
             if (channel != null && channel.isConnected()) {
                 try {
                     flush();
                 } catch (IOException e) {
-                    controllerDropped.incrementAndGet();
+                    controllerDropped++;
                 }
             }
         }
@@ -485,10 +444,14 @@ public final class MavController implements AutoCloseable {
         }
 
         void closeChannel() {
-            if (key != null) {
-                key.cancel();
-            }
             closeQuietly(channel);
+            if (key != null && selector.isOpen()) {
+                try {
+                    selector.selectNow(); // a registered channel really closes only once its key leaves the selector
+                } catch (IOException e) {
+                    // the selector is going away with the run
+                }
+            }
             channel = null;
             key = null;
         }

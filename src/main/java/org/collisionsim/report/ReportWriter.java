@@ -1,5 +1,6 @@
 package org.collisionsim.report;
 
+import org.collisionsim.clock.EventLoop;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -173,6 +174,15 @@ public final class ReportWriter {
         for (Map.Entry<String, String> e : r.configuration().entrySet()) {
             cfg.put(e.getKey(), e.getValue());
         }
+        ArrayNode warnings = root.putArray("warnings");
+        r.warnings().forEach(warnings::add);
+        if (r.pacing() != null) {
+            // how the host kept up, not what the run computed: a paced run and its virtual twin differ only here
+            ObjectNode pacing = root.putObject("pacing");
+            pacing.put("requestedSpeedup", r.pacing().requestedSpeedup());
+            pacing.put("achievedSpeedup", round(r.pacing().achievedSpeedup()));
+            pacing.put("maxLagWallS", round(r.pacing().maxLagWallS()));
+        }
         return root;
     }
 
@@ -199,12 +209,17 @@ public final class ReportWriter {
         Map<String, String> configuration = new LinkedHashMap<>();
         r.path("configuration").fields().forEachRemaining(e -> configuration.put(e.getKey(), e.getValue().asText()));
         JsonNode minSep = r.path("minSeparationM");
+        List<String> warnings = new ArrayList<>();
+        r.path("warnings").forEach(w -> warnings.add(w.asText()));
+        JsonNode p = r.path("pacing");
+        EventLoop.Pacing pacing = p.isObject() ? new EventLoop.Pacing(p.path("requestedSpeedup").asDouble(),
+                p.path("achievedSpeedup").asDouble(), p.path("maxLagWallS").asDouble()) : null;
         return new RunResult(r.path("scenario").asText(), r.path("backend").asText(), r.path("protocol").asText(),
                 r.path("speedup").isNumber() ? r.path("speedup").asDouble() : Double.NaN, r.path("seed").asLong(), r.path("outcome").asText(),
                 r.hasNonNull("abortReason") ? r.get("abortReason").asText() : null, r.path("testDurationS").asDouble(),
                 drones, collisions, minSep.isNumber() ? minSep.asDouble() : Double.NaN,
                 new BeaconStats(b.path("sent").asLong(), b.path("delivered").asLong(), b.path("lostByModel").asLong(),
-                        b.path("malformed").asLong(), b.path("foreign").asLong()), configuration);
+                        b.path("malformed").asLong(), b.path("foreign").asLong()), configuration, warnings, pacing);
     }
 
     private static double round(double v) {

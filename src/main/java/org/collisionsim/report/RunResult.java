@@ -1,5 +1,6 @@
 package org.collisionsim.report;
 
+import org.collisionsim.clock.EventLoop;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -14,14 +15,17 @@ import java.util.Map;
  * @param testDurationS  from the start of the test to the last landing (or to the end of the run)
  * @param minSeparationM smallest 3D distance between any two drones during the test (NaN with one drone)
  * @param configuration  every value used, so the run can be repeated
+ * @param warnings       what went wrong without ending the run (an event that threw, a slow vehicle), in order
+ * @param pacing         how a paced run kept to its speed-up; null on virtual time
  */
 public record RunResult(String scenario, String backend, String protocol, double speedup, long seed, String outcome,
                         String abortReason, double testDurationS, List<DroneResult> drones,
                         List<CollisionRecord> collisions, double minSeparationM, BeaconStats beacons,
-                        Map<String, String> configuration) {
+                        Map<String, String> configuration, List<String> warnings, EventLoop.Pacing pacing) {
 
     public RunResult {
         drones = List.copyOf(drones);
+        warnings = List.copyOf(warnings);
         collisions = List.copyOf(collisions);
         configuration = Collections.unmodifiableMap(new LinkedHashMap<>(configuration));
     }

@@ -52,6 +52,13 @@ public final class SummaryText {
                     + "%d malformed, %d foreign%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed(),
                     b.foreign()));
         }
+        if (!r.warnings().isEmpty()) {
+            sb.append("\nWarnings\n");
+            r.warnings().forEach(w -> sb.append("    ").append(w).append('\n'));
+        }
+        if (r.pacing() != null) {
+            sb.append("\nPacing: ").append(r.pacing().describe()).append('\n');
+        }
         sb.append("\nConfiguration\n");
         r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));
         return sb.toString();

@@ -5,13 +5,14 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.net.InetSocketAddress;
 import java.nio.file.Path;
-import org.collisionsim.clock.ScaledClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
 import org.collisionsim.vehicle.Vehicle;
 import org.collisionsim.vehicle.VehicleBackend;
-import org.collisionsim.vehicle.emulator.EmulatedBackend;
+import org.collisionsim.vehicle.MavEndpoint;
+import org.collisionsim.vehicle.emulator.EmulatorHost;
+import org.collisionsim.vehicle.emulator.HostedCopter;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.parallel.ResourceLock;
@@ -19,8 +20,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * Vehicles that keep their own time and lag behind the simulation clock (as a starved SITL process does): the
- * run's times come from their boot time. Emulated copters on a clock running at 0.6 of the run's stand in for
- * them.
+ * run's times come from their boot time. Emulated copters outside the run, on a host of their own paced at 0.6 of
+ * the run's speed-up and reached over UDP as SITL is, stand in for them.
  */
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class VehicleClockTest {
@@ -33,8 +34,7 @@ class VehicleClockTest {
     @Test
     void aLaggingVehicleStillReportsItsOwnFlightTime() throws Exception {
         Flights.Log log = new Flights.Log();
-        RunResult r = new Runner((spec, scheduler) -> new Lagging(new EmulatedBackend(
-                new ScaledClock(spec.experiment().speedup() * LAG), EmulatorOptions.arduCopter357())))
+        RunResult r = new Runner((spec, scheduler) -> new Lagging(laggingHost(spec.experiment().speedup())))
                 .run(Flights.scaled(Flights.spec(Flights.scenario("1-perpendicular"), temp, temp.resolve("out"),
                         false, Experiment.CollisionPolicy.STOP)), log);
 
@@ -52,16 +52,53 @@ class VehicleClockTest {
         assertThat(log.toString()).contains("times are read from its own clock");
     }
 
-    /** The emulated backend, saying its vehicles keep their own time. */
-    private record Lagging(EmulatedBackend backend) implements VehicleBackend {
+    private static EmulatorHost laggingHost(double speedup) {
+        try {
+            return new EmulatorHost(speedup * LAG, EmulatorOptions.arduCopter357());
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    /** Copters on a host of their own, over UDP: vehicles that keep their own time. */
+    private record Lagging(EmulatorHost host) implements VehicleBackend {
         @Override
         public String name() {
-            return backend.name();
+            return "emulated";
         }
 
         @Override
         public Vehicle create(int droneId, GeoPoint home, double headingDeg, InetSocketAddress controllerUdp) {
-            return backend.create(droneId, home, headingDeg, controllerUdp);
+            return new Vehicle() {
+                private HostedCopter copter;
+
+                @Override
+                public int droneId() {
+                    return droneId;
+                }
+
+                @Override
+                public void start() throws java.io.IOException {
+                    copter = host.addUdp(home, headingDeg, controllerUdp);
+                }
+
+                @Override
+                public MavEndpoint endpoint() {
+                    return new MavEndpoint.Udp(copter.localAddress());
+                }
+
+                @Override
+                public java.util.concurrent.CompletableFuture<String> died() {
+                    return copter.died();
+                }
+
+                @Override
+                public void close() {
+                    if (copter != null) {
+                        copter.close();
+                    }
+                }
+            };
         }
 
         @Override
@@ -71,7 +108,7 @@ class VehicleClockTest {
 
         @Override
         public void close() {
-            backend.close();
+            host.close();
         }
     }
 }

@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 class DroneLandTest {
 
     private final ManualClock clock = new ManualClock();
-    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { });
+    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { }, false, w -> { });
     private final MavCodec vehicle = new MavCodec(1, 1, MavCodec.Version.V1);
 
     /** Any packet from the drone: the I/O thread then hands the requested orders to the tracker. */

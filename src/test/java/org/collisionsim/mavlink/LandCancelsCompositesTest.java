@@ -28,7 +28,7 @@ class LandCancelsCompositesTest {
 
     private final ManualClock clock = new ManualClock();
     private final List<byte[]> sent = new ArrayList<>();
-    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), sent::add);
+    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), sent::add, false, w -> { });
     private final MavCodec vehicle = new MavCodec(1, 1, MavCodec.Version.V2);
     private final MavCodec reader = new MavCodec(1, 1, MavCodec.Version.V2);
 

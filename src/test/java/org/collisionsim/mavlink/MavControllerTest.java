@@ -14,7 +14,7 @@ import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.function.BooleanSupplier;
-import org.collisionsim.clock.ScaledClock;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.vehicle.MavEndpoint;
@@ -31,14 +31,17 @@ class MavControllerTest {
             MissionItem.landHere());
 
     // 10x: a 1.5 s simulated timeout is 150 ms of wall time
-    private final MavController controller = new MavController(new ScaledClock(10),
+    private final EventLoop loop = EventLoop.paced(10);
+    private final List<String> warnings = new java.util.ArrayList<>();
+    private final MavController controller = new MavController(loop,
             new MavControllerConfig(new InetSocketAddress("127.0.0.1", 0), Duration.ofMillis(1500), 3, 10,
-                    Duration.ofSeconds(10)));
+                    Duration.ofSeconds(10)), warnings::add);
     private final List<ScriptedPeer> peers = new java.util.ArrayList<>();
 
     @AfterEach
     void tearDown() {
         controller.close();
+        loop.close();
         peers.forEach(ScriptedPeer::close);
     }
 
@@ -48,23 +51,30 @@ class MavControllerTest {
         return p;
     }
 
-    private static void await(String what, BooleanSupplier condition) {
+    /** Runs the controller's loop (its sockets polled inside) until the condition holds, within a deadline. */
+    private void await(String what, BooleanSupplier condition) {
         long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
         while (!condition.getAsBoolean()) {
             if (System.nanoTime() > deadline) {
                 throw new AssertionError("timed out waiting for " + what);
             }
-            Thread.onSpinWait();
+            loop.idle();
         }
     }
 
-    private static <T> T result(CompletableFuture<T> f) throws Exception {
-        return f.get(20, TimeUnit.SECONDS);
+    private <T> T result(CompletableFuture<T> f) throws Exception {
+        await("the order's end", f::isDone);
+        return f.get();
+    }
+
+    private void start() throws java.io.IOException {
+        controller.openSockets();
+        controller.start();
     }
 
     @Test
     void fliesTheWholeSequenceOverUdpWithAnOldFirmware() throws Exception {
-        controller.start();
+        start();
         ScriptedPeer peer = peer();
         peer.armRefusals = 2;
         peer.loseItemOnce.add(2);
@@ -112,7 +122,7 @@ class MavControllerTest {
 
     @Test
     void tellsApartDronesOfUnknownSendersOnOneHostByTheirSystemId() throws Exception {
-        controller.start();
+        start();
         ScriptedPeer two = peer();
         two.systemId = 2;
         ScriptedPeer three = peer();
@@ -139,7 +149,7 @@ class MavControllerTest {
         try (ServerSocket probe = new ServerSocket(0, 1, lateHost)) {
             port = probe.getLocalPort();
         }
-        controller.start();
+        start();
         Drone drone = controller.attach(1, new MavEndpoint.Tcp(new InetSocketAddress(lateHost, port)));
         ScriptedPeer peer = peer();
         peer.v2 = true;
@@ -171,7 +181,7 @@ class MavControllerTest {
 
     @Test
     void tellsUdpDronesApartBySourceAddressAlthoughBothAreSystemOne() throws Exception {
-        controller.start();
+        start();
         ScriptedPeer a = peer();
         ScriptedPeer b = peer();
         Drone droneA = controller.attach(1, new MavEndpoint.Udp(a.startUdp(controller.udpAddress())));
@@ -195,7 +205,7 @@ class MavControllerTest {
 
     @Test
     void ordersFailWithLinkLostWhenTheControllerCloses() throws Exception {
-        controller.start();
+        start();
         Drone drone = controller.attach(1, new MavEndpoint.Udp(new InetSocketAddress("127.0.0.1", 9))); // nobody
         CompletableFuture<CommandResult> f = drone.arm();
         controller.close();
@@ -207,7 +217,7 @@ class MavControllerTest {
         // 127.0.0.2: apart from the late-listening test's address and from the other tests' 127.0.0.1
         InetAddress loopback2 = InetAddress.getByName("127.0.0.2");
         try (ServerSocket vehicle = new ServerSocket(0, 1, loopback2)) {
-            controller.start();
+            start();
             Drone drone = controller.attach(1, new MavEndpoint.Tcp(
                     new InetSocketAddress(loopback2, vehicle.getLocalPort())));
             try (java.net.Socket accepted = vehicle.accept()) {

@@ -34,7 +34,7 @@ class MavlinkReceiveFuzzTest {
 
     /** A drone with an upload, a download and a command in flight, as during set-up. */
     private Drone busyDrone() {
-        Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { });
+        Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { }, false, w -> { });
         drone.uploadMission(List.of(MissionItem.waypoint(new GeoPoint(39.48, -0.35, 10))));
         drone.downloadMission();
         drone.arm();

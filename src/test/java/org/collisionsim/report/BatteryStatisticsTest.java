@@ -18,7 +18,7 @@ class BatteryStatisticsTest {
                 new DroneResult(2, 10, flight2, true, 2, Map.of("NORMAL", flight2), 0, emergency2, List.of()));
         List<CollisionRecord> collisions = collided ? List.of(new CollisionRecord(1, 2, 80, minSepM)) : List.of();
         return new RunResult("2-head-on", "emulated", protocol, 20, seed, outcome, null, 200, drones, collisions,
-                minSepM, BeaconStats.NONE, Map.of());
+                minSepM, BeaconStats.NONE, Map.of(), List.of(), null);
     }
 
     /** Seeds 1..4: drone 1's Δt 10, 20, 30, 40 s; seed 3 aborted without avoidance (no Δt); seed 4 collided. */

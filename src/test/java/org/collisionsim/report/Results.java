@@ -32,6 +32,6 @@ final class Results {
         double duration = drones.stream().mapToDouble(DroneResult::flightTimeS).max().orElse(0);
         return new RunResult("1-perpendicular", "emulated", protocol, 30, 7, outcome, abortReason, duration, drones,
                 collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2) : BeaconStats.NONE,
-                config);
+                config, List.of(), null);
     }
 }

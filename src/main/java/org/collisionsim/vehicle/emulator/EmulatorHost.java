@@ -6,7 +6,6 @@ import java.net.InetSocketAddress;
 import java.net.PortUnreachableException;
 import java.net.SocketAddress;
 import java.nio.ByteBuffer;
-import java.nio.channels.ClosedSelectorException;
 import java.nio.channels.DatagramChannel;
 import java.nio.channels.SelectionKey;
 import java.nio.channels.Selector;
@@ -21,26 +20,30 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
+import java.time.Duration;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mavlink.DroneState;
 import org.collisionsim.mavlink.TcpSendQueue;
 
 /**
- * Runs many {@link EmulatedCopter}s, each behind its own real socket, on ONE thread: it waits on a NIO selector
- * for every copter's socket and, every 20 ms of wall time, advances every copter to {@code clock.nanos()} and
- * sends what they queued. The copters are touched only by that thread, so the pure model needs no locks.
+ * Serves many {@link EmulatedCopter}s, each behind its own real socket, as SITL processes would (the {@code emulate}
+ * command): one paced {@link EventLoop} on one thread polls every copter's socket while it waits and, every 20 ms
+ * of simulated time, advances every copter and sends what they queued. The copters are touched only by that thread,
+ * so the pure model needs no locks; calls from other threads are handed to it.
  */
 public final class EmulatorHost implements AutoCloseable {
 
     /** SITL instance i serves TCP 5760 + 10·i. */
     public static final int SITL_BASE_PORT = 5760;
-    private static final long TICK_WALL_NANOS = 20_000_000L;
+    private static final Duration TICK = Duration.ofMillis(20);
     private static final int MAX_DATAGRAM = 65_536;
     /** A TCP client that stops reading loses telemetry beyond this, as a full socket buffer would. */
     private static final int MAX_PENDING_TCP_BYTES = 256 * 1024;
     private static final long CALL_TIMEOUT_SECONDS = 5;
 
+    private final EventLoop loop;
     private final SimClock clock;
     private final EmulatorOptions options;
     private final CopterMaker maker;
@@ -51,17 +54,18 @@ public final class EmulatorHost implements AutoCloseable {
     private final ByteBuffer readBuffer = ByteBuffer.allocate(MAX_DATAGRAM);
     private final AtomicLong badFramesOfClosed = new AtomicLong();
     private volatile boolean closed;
-    // written by the loop thread only, read by anyone (LoopStats)
-    private volatile long ticks;
-    private volatile long tickBusyWallNanos;
-    private volatile long advancedSimNanos;
 
-    public EmulatorHost(SimClock clock, EmulatorOptions options) throws IOException {
-        this.clock = clock;
+    /** Starts serving at {@code speedup} simulated seconds per wall second (copters are added later). */
+    public EmulatorHost(double speedup, EmulatorOptions options) throws IOException {
+        this.loop = EventLoop.paced(speedup);
+        this.clock = loop;
         this.options = options;
         this.maker = new CopterMaker(options);
         this.selector = Selector.open();
-        this.thread = new Thread(this::loop, "emulator-host");
+        loop.addIo(this::poll);
+        loop.every(TICK, this::tick);
+        loop.onFailure(line -> System.err.println("warning: emulator host: " + line));
+        this.thread = new Thread(this::run, "emulator-host");
         thread.setDaemon(true);
         thread.start();
     }
@@ -141,6 +145,24 @@ public final class EmulatorHost implements AutoCloseable {
         }
     }
 
+    /**
+     * Serves drone n (1-based) on TCP 127.0.0.1:5760 + 10·(n − 1), like SITL instance n − 1, each also sending to
+     * {@code udpOut} (null: none) with its number as system id, until each returned copter (or this host) is closed.
+     */
+    public List<HostedCopter> serveSitlPorts(List<GeoPoint> homes, List<Double> headingsDeg, InetSocketAddress udpOut)
+            throws IOException {
+        List<HostedCopter> served = new ArrayList<>();
+        try {
+            for (int i = 0; i < homes.size(); i++) {
+                served.add(serveTcp(i + 1, homes.get(i), headingsDeg.get(i), sitlTcpAddress(i + 1), udpOut));
+            }
+        } catch (IOException e) {
+            served.forEach(HostedCopter::close);
+            throw e;
+        }
+        return served;
+    }
+
     public int copterCount() {
         try {
             return onLoop(copters::size);
@@ -156,21 +178,6 @@ public final class EmulatorHost implements AutoCloseable {
         } catch (IOException e) {
             return badFramesOfClosed.get();
         }
-    }
-
-    /**
-     * How the loop keeps up with the clock, for benchmarks. The copters integrate whatever interval a tick covers,
-     * so a late loop does not slow simulated time: it shows as {@code advancedSimNanos} falling behind the clock.
-     *
-     * @param ticks             physics ticks run so far
-     * @param busyWallNanos     wall time spent inside those ticks (advancing, encoding, sending)
-     * @param advancedSimNanos  the simulated time the copters were advanced to by the last tick
-     */
-    public record LoopStats(long ticks, long busyWallNanos, long advancedSimNanos) {
-    }
-
-    public LoopStats loopStats() {
-        return new LoopStats(ticks, tickBusyWallNanos, advancedSimNanos);
     }
 
     /** Closes every copter's socket and stops the thread. */
@@ -226,28 +233,11 @@ public final class EmulatorHost implements AutoCloseable {
         }
     }
 
-    private void loop() {
-        long nextTick = System.nanoTime();
+    private void run() {
         try {
             while (!closed) {
-                long waitMs = Math.max(1, TimeUnit.NANOSECONDS.toMillis(nextTick - System.nanoTime()));
-                selector.select(waitMs);
-                for (Runnable r; (r = tasks.poll()) != null; ) {
-                    r.run();
-                }
-                for (SelectionKey key : selector.selectedKeys()) {
-                    ((Entry) key.attachment()).onReady(key);
-                }
-                selector.selectedKeys().clear();
-                long wall = System.nanoTime();
-                if (wall >= nextTick) {
-                    tick();
-                    // after a stall, skip ticks rather than bursting: the copters integrate any interval
-                    nextTick = Math.max(nextTick + TICK_WALL_NANOS, wall);
-                }
+                loop.idle();
             }
-        } catch (IOException | ClosedSelectorException e) {
-            System.err.println("warning: emulator host stopped: " + e);
         } finally {
             for (Entry c : new ArrayList<>(copters)) {
                 c.shutDown(null);
@@ -260,11 +250,27 @@ public final class EmulatorHost implements AutoCloseable {
             for (Runnable r; (r = tasks.poll()) != null; ) {
                 r.run();
             }
+            loop.close();
         }
     }
 
+    /** The copters' sockets and the calls handed over from other threads, waiting at most {@code waitWallNanos}. */
+    private boolean poll(long waitWallNanos) throws IOException {
+        int ready = waitWallNanos <= 0 ? selector.selectNow()
+                : selector.select(Math.max(1, (waitWallNanos + 999_999) / 1_000_000));
+        boolean handled = ready > 0;
+        for (Runnable r; (r = tasks.poll()) != null; ) {
+            r.run();
+            handled = true;
+        }
+        for (SelectionKey key : selector.selectedKeys()) {
+            ((Entry) key.attachment()).onReady(key);
+        }
+        selector.selectedKeys().clear();
+        return handled;
+    }
+
     private void tick() {
-        long wall0 = System.nanoTime();
         long now = clock.nanos();
         for (Entry c : new ArrayList<>(copters)) {
             try {
@@ -275,9 +281,6 @@ public final class EmulatorHost implements AutoCloseable {
                 c.shutDown("emulated copter failed: " + e);
             }
         }
-        advancedSimNanos = now;
-        tickBusyWallNanos += System.nanoTime() - wall0;
-        ticks++;
     }
 
     /** One copter, its codec and socket(s); every method except the HostedCopter ones runs on the loop thread. */

@@ -23,9 +23,6 @@ import java.net.Socket;
 import java.net.SocketTimeoutException;
 import java.util.Arrays;
 import java.util.function.Predicate;
-import org.collisionsim.clock.ScaledClock;
-import org.collisionsim.vehicle.MavEndpoint;
-import org.collisionsim.vehicle.Vehicle;
 import org.junit.jupiter.api.Test;
 
 /** The host over real loopback sockets, with a tiny dronefleet client on the test side. */
@@ -75,11 +72,10 @@ class EmulatorHostTest {
     @Test
     void udpCopterSendsHeartbeatsThenPositionsOnRequest() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatedBackend backend = new EmulatedBackend(new ScaledClock(1), EmulatorOptions.arduCopter357());
-             Vehicle v = backend.create(1, CopterHarness.HOME, 0, (InetSocketAddress) gcs.getLocalSocketAddress())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
             gcs.setSoTimeout(200);
-            v.start();
-            InetSocketAddress drone = ((MavEndpoint.Udp) v.endpoint()).address();
+            HostedCopter v = host.addUdp(CopterHarness.HOME, 0, (InetSocketAddress) gcs.getLocalSocketAddress());
+            InetSocketAddress drone = v.localAddress();
 
             MavlinkMessage<?> hb = awaitUdp(gcs, p -> p instanceof Heartbeat);
             assertThat(hb.getOriginSystemId()).isEqualTo(1);
@@ -97,7 +93,7 @@ class EmulatorHostTest {
     @Test
     void udpCopterAnswersMavlink1PeersInMavlink1AndCountsBadFrames() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatorHost host = new EmulatorHost(new ScaledClock(1), EmulatorOptions.arduCopter357())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
             gcs.setSoTimeout(200);
             HostedCopter c = host.addUdp(CopterHarness.HOME, 0, (InetSocketAddress) gcs.getLocalSocketAddress());
             byte[] garbage = {(byte) 0xFE, 3, 0, 1, 1, 0, 1, 2, 3, 9, 9};
@@ -117,7 +113,7 @@ class EmulatorHostTest {
 
     @Test
     void tcpCopterServesOneClientAtATimeAndAcceptsTheNextAfterDisconnect() throws Exception {
-        try (EmulatorHost host = new EmulatorHost(new ScaledClock(1), EmulatorOptions.arduCopter357())) {
+        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
             HostedCopter c = host.serveTcp(1, CopterHarness.HOME, 0,
                     new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
             for (int round = 0; round < 2; round++) {
@@ -147,22 +143,5 @@ class EmulatorHostTest {
     void sitlPortNumbering() {
         assertThat(EmulatorHost.sitlTcpAddress(1).getPort()).isEqualTo(5760);
         assertThat(EmulatorHost.sitlTcpAddress(3).getPort()).isEqualTo(5780);
-    }
-
-    @Test
-    void loopStatsShowTheSimulatedTimeTheCoptersReached() throws Exception {
-        org.collisionsim.clock.ManualClock clock = new org.collisionsim.clock.ManualClock();
-        try (EmulatorHost host = new EmulatorHost(clock, EmulatorOptions.arduCopter357())) {
-            host.addUdp(CopterHarness.HOME, 0, new InetSocketAddress(InetAddress.getLoopbackAddress(), 9));
-            clock.advanceMillis(7_000);
-            long end = System.currentTimeMillis() + DEADLINE_MS;
-            while (host.loopStats().advancedSimNanos() < 7_000_000_000L && System.currentTimeMillis() < end) {
-                java.util.concurrent.locks.LockSupport.parkNanos(1_000_000);
-            }
-            EmulatorHost.LoopStats s = host.loopStats();
-            assertThat(s.advancedSimNanos()).isEqualTo(7_000_000_000L);
-            assertThat(s.ticks()).isPositive();
-            assertThat(s.busyWallNanos()).isPositive();
-        }
     }
 }

@@ -19,7 +19,6 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.TimeUnit;
-import org.collisionsim.clock.ScaledClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mavlink.MavCodec;
 import org.junit.jupiter.api.Assumptions;
@@ -41,7 +40,7 @@ class EmulatorUdpOutTest {
     @Test
     void twoDronesSendToOneUdpAddressWithTheirOwnSystemIdsAndAnswerThere() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatorHost host = new EmulatorHost(new ScaledClock(1), EmulatorOptions.arduCopter357())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
             gcs.setSoTimeout(100);
             InetSocketAddress out = (InetSocketAddress) gcs.getLocalSocketAddress();
             InetSocketAddress anyPort = new InetSocketAddress(InetAddress.getLoopbackAddress(), 0);
@@ -101,7 +100,7 @@ class EmulatorUdpOutTest {
                 print('systems', *sorted(seen), flush=True)
                 """);
         Process python = new ProcessBuilder("python3", script.toString()).redirectErrorStream(true).start();
-        try (EmulatorHost host = new EmulatorHost(new ScaledClock(1), EmulatorOptions.arduCopter357())) {
+        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
             var lines = python.inputReader(StandardCharsets.UTF_8);
             int port = Integer.parseInt(lines.readLine().strip());
             InetSocketAddress out = new InetSocketAddress(InetAddress.getLoopbackAddress(), port);

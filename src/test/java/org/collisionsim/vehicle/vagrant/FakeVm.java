@@ -22,7 +22,6 @@ import org.apache.sshd.server.SshServer;
 import org.apache.sshd.server.channel.ChannelSession;
 import org.apache.sshd.server.command.Command;
 import org.apache.sshd.server.command.CommandFactory;
-import org.collisionsim.clock.ScaledClock;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.vehicle.emulator.EmulatorHost;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
@@ -232,7 +231,7 @@ final class FakeVm implements AutoCloseable {
             String[] out = value(args, "--out").split(":");
             int sysid = Integer.parseInt(value(args, "--sysid"));
             double speedup = Double.parseDouble(value(args, "--speedup"));
-            emulator = new EmulatorHost(new ScaledClock(speedup), EmulatorOptions.arduCopter357().withSystemId(sysid));
+            emulator = new EmulatorHost(speedup, EmulatorOptions.arduCopter357().withSystemId(sysid));
             emulators.add(emulator);
             emulator.addUdp(new GeoPoint(Double.parseDouble(home[0]), Double.parseDouble(home[1]),
                     Double.parseDouble(home[2])), Double.parseDouble(home[3]),
