@@ -48,7 +48,8 @@ final class EmulateCommand implements Callable<Integer> {
         InetSocketAddress udpOut = out == null ? null : parseUdpOut(out);
         GeoPoint start = new GeoPoint(h[0], h[1], h[2]);
         CountDownLatch interrupted = new CountDownLatch(1);
-        try (EmulatorHost host = new EmulatorHost(speedup, EmulatorOptions.arduCopter357())) {
+        try (EmulatorHost host = new EmulatorHost(speedup, EmulatorOptions.arduCopter357(),
+                w -> System.err.println("warning: " + w))) {
             List<HostedCopter> served = host.serveSitlPorts(Collections.nCopies(drones, start),
                     Collections.nCopies(drones, h[3]), udpOut);
             Runtime.getRuntime().addShutdownHook(new Thread(() -> {

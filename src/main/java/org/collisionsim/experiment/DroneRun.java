@@ -66,7 +66,7 @@ final class DroneRun implements DroneListener {
 
     void testStarted(long nowNanos) {
         progressNanos = nowNanos;
-        testStartVehicleMs = drone.vehicleBootMs();
+        testStartVehicleMs = drone.telemetry().vehicleBootMs();
         testRunning = true;
     }
 
@@ -90,7 +90,7 @@ final class DroneRun implements DroneListener {
         }
         if (testRunning && !s.armed() && landedNanos < 0) {
             landedNanos = now;
-            landedVehicleMs = drone.vehicleBootMs();
+            landedVehicleMs = drone.telemetry().vehicleBootMs();
             listener.event("drone " + id + " landed and disarmed", now / 1e9);
         }
     }
@@ -143,7 +143,7 @@ final class DroneRun implements DroneListener {
      * it has not landed), or NaN without its boot times.
      */
     double vehicleFlightS() {
-        long end = landedVehicleMs >= 0 ? landedVehicleMs : drone.vehicleBootMs();
+        long end = landedVehicleMs >= 0 ? landedVehicleMs : drone.telemetry().vehicleBootMs();
         return testStartVehicleMs < 0 || end < 0 ? Double.NaN : (end - testStartVehicleMs) / 1000.0;
     }
 

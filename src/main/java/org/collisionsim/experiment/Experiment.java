@@ -138,15 +138,15 @@ public final class Experiment {
             }
             enter(Phase.STARTING);
             startVehicles();
-            awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.online() && r.drone.state().gpsReady());
+            awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.telemetry().online() && r.drone.state().gpsReady());
             startAvoidance();
             event("every drone has a GPS fix; setting up missions");
-            awaitCommands("setup", r -> r.drone.setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
+            awaitCommands("setup", r -> r.drone.mission().setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
             enter(Phase.READY_TO_FLY);
             awaitPermission(Phase.READY_TO_FLY);
 
             enter(Phase.TAKING_OFF);
-            awaitCommands("take-off", r -> r.drone.takeOffSequence(r.mission.takeOffAltitudeM()));
+            awaitCommands("take-off", r -> r.drone.action().takeOffSequence(r.mission.takeOffAltitudeM()));
             awaitAll("take-off altitude", config.takeOffTimeout(),
                     r -> r.drone.state().relativeAltM() >= TAKE_OFF_DONE * r.mission.takeOffAltitudeM());
             enter(Phase.READY_TO_BEGIN);
@@ -157,7 +157,7 @@ public final class Experiment {
             runs.forEach(r -> r.testStarted(testStartNanos));
             collisionTask = scheduler.every(collisionCheckPeriod, this::checkCollisions);
             stateTask = scheduler.every(STATE_SAMPLE, this::sampleStates);
-            awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.startMission(r.speedMps, 1)));
+            awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.action().startMission(r.speedMps, 1)));
             runs.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
             // Only now: a protocol's stop must not race the start orders in the drone's queue (LOITER before
             // AUTO would leave it flying its mission while its protocol believes it holds still).
@@ -280,7 +280,7 @@ public final class Experiment {
             Drone d = controller.attach(id, v.endpoint());
             DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
                     listener);
-            d.addListener(run);
+            d.telemetry().addListener(run);
             runs.add(run);
         }
         event(config.drones() + " " + backend.name() + " vehicles started");
@@ -427,7 +427,7 @@ public final class Experiment {
         Map<DroneRun, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
         for (DroneRun r : runs) {
             if (!r.vehicle.died().isDone()) {
-                orders.put(r, r.drone.land().exceptionally(t -> CommandResult.FAILED));
+                orders.put(r, r.drone.action().land().exceptionally(t -> CommandResult.FAILED));
             }
         }
         // a drone that did not confirm LAND (silent, refusing) is not waited for: its armed flag is stale
@@ -447,7 +447,7 @@ public final class Experiment {
      */
     private void reportSlowVehicles() {
         for (DroneRun r : runs) {
-            double rate = r.drone.vehicleClockRate();
+            double rate = r.drone.telemetry().vehicleClockRate();
             if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
                 warn(String.format(Locale.ROOT, "drone %d ran at %.2f of the simulation clock "
                         + "(speed-up %.1f asked, about %.1f delivered): %s", r.id, rate, config.speedup(),

@@ -231,7 +231,7 @@ public final class FlightBenchmark {
         public void phase(Phase phase, double simS) {
             super.phase(phase, simS);
             switch (phase) {
-                case READY_TO_FLY -> controller.drones().forEach(d -> d.addListener(new PositionCounter(positions)));
+                case READY_TO_FLY -> controller.drones().forEach(d -> d.telemetry().addListener(new PositionCounter(positions)));
                 case TEST_IN_PROGRESS -> {
                     start = sample();
                     loop.after(window, this::finish);
@@ -256,7 +256,7 @@ public final class FlightBenchmark {
 
         /** SITL: vehicle seconds per simulated second, averaged over the drones (what SITL delivered). */
         private double meanVehicleClockRate() {
-            return controller.drones().stream().mapToDouble(Drone::vehicleClockRate).filter(r -> !Double.isNaN(r))
+            return controller.drones().stream().mapToDouble(d -> d.telemetry().vehicleClockRate()).filter(r -> !Double.isNaN(r))
                     .average().orElse(Double.NaN);
         }
 

@@ -247,32 +247,32 @@ final class PluginDrone implements DroneContext {
 
     @Override
     public CompletionStage<OrderOutcome> stop() {
-        return outcome(drone::stop);
+        return outcome(drone.action()::stop);
     }
 
     @Override
     public CompletionStage<OrderOutcome> moveTo(GeoPoint target) {
         // A guided go-to is only obeyed in GUIDED; a stopped drone is in LOITER.
-        return outcome(() -> drone.setMode(CopterMode.GUIDED)
-                .thenCompose(r -> r.ok() ? drone.moveTo(target) : CompletableFuture.completedFuture(r)));
+        return outcome(() -> drone.action().setMode(CopterMode.GUIDED)
+                .thenCompose(r -> r.ok() ? drone.action().moveTo(target) : CompletableFuture.completedFuture(r)));
     }
 
     @Override
     public CompletionStage<OrderOutcome> resumeMission() {
         // AUTO first: released in LOITER, even for a moment, the drone would sink (no throttle); if AUTO is
         // refused it keeps hovering under control, and the experiment's stall check ends the run.
-        return outcome(() -> drone.setMode(CopterMode.AUTO)
-                .thenCompose(r -> r.ok() ? drone.releaseControl() : CompletableFuture.completedFuture(r)));
+        return outcome(() -> drone.action().setMode(CopterMode.AUTO)
+                .thenCompose(r -> r.ok() ? drone.action().releaseControl() : CompletableFuture.completedFuture(r)));
     }
 
     @Override
     public CompletionStage<OrderOutcome> setSpeed(double speedMps) {
-        return outcome(() -> drone.setSpeed(speedMps));
+        return outcome(() -> drone.action().setSpeed(speedMps));
     }
 
     @Override
     public CompletionStage<OrderOutcome> land() {
-        return outcome(drone::land);
+        return outcome(drone.action()::land);
     }
 
     /** From now on every order is refused: the test is over (or stopped on a collision). */

@@ -43,7 +43,7 @@ final class RunAssembly implements AutoCloseable {
             // warnings until the experiment exists (sockets that fail to open) end the run at once
             mav = new MavController(loop, MavControllerConfig.defaults().withUdpBind(spec.vehicles().controllerUdp()),
                     this::warn);
-            if (!(vehicles instanceof EmulatedBackend)) {
+            if (!EmulatedBackend.NAME.equals(spec.backend())) {
                 mav.openSockets(); // the vehicles are outside the JVM
             }
             mav.start();

@@ -19,6 +19,9 @@ public final class SummaryText {
         sb.append(line("test duration", minSec(r.testDurationS())));
         sb.append(line("minimum separation",
                 Double.isNaN(r.minSeparationM()) ? "n/a" : String.format(Locale.ROOT, "%.1f m", r.minSeparationM())));
+        if (r.pacing() != null) {
+            sb.append(line("pacing", r.pacing().describe()));
+        }
         sb.append('\n');
         for (DroneResult d : r.drones()) {
             sb.append(String.format(Locale.ROOT, "Drone %d (%.1f m/s): flight time %s%s, %d waypoints reached%n",
@@ -55,9 +58,6 @@ public final class SummaryText {
         if (!r.warnings().isEmpty()) {
             sb.append("\nWarnings\n");
             r.warnings().forEach(w -> sb.append("    ").append(w).append('\n'));
-        }
-        if (r.pacing() != null) {
-            sb.append("\nPacing: ").append(r.pacing().describe()).append('\n');
         }
         sb.append("\nConfiguration\n");
         r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));

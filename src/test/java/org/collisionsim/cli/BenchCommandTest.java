@@ -39,8 +39,8 @@ class BenchCommandTest {
         assertThat(figure(out, "window")).isBetween(4.9, 6.0);
         // A ratio is simulated over wall time: a loaded machine lowers it, nothing can push it far above 1.
         assertThat(figure(out, "real-time ratio")).isPositive().isLessThanOrEqualTo(1.2);
-        // the emulator catches up after a stall: a window that starts in one reads above 1 (1.43 under load 12)
-        assertThat(figure(out, "emulator time ratio")).isPositive().isLessThanOrEqualTo(2.0);
+        // paced on the one loop: how late events ran is measured, never negative
+        assertThat(figure(out, "late events")).isNotNegative();
         assertThat(figure(out, "CPU per drone")).isPositive();
         assertThat(figure(out, "resident MB per drone")).isPositive();
         // At most 3 drones x (five 10 Hz streams, one of them two messages, plus a heartbeat) x 10 simulated s
@@ -58,17 +58,6 @@ class BenchCommandTest {
         assertThat(figure(out, "real-time ratio")).isBetween(0.98, 1.02);
         assertThat(figure(out, "speed-up")).isGreaterThan(1.0);
         assertThat(figure(out, "controller frames dropped")).isZero();
-    }
-
-    @Test
-    void brokerPrintsSaneFigures() {
-        String out = run("bench", "broker", "--drones", "20", "--duration", "2", "--link", "unrestricted");
-        assertThat(figure(out, "drones")).isEqualTo(20);
-        double beacons = figure(out, "beacons per second");
-        // At most 20 drones at 5 beacons/s (fewer on a loaded machine); every other known drone is one decision
-        assertThat(beacons).isPositive().isLessThanOrEqualTo(110.0);
-        assertThat(figure(out, "decisions per second")).isGreaterThan(beacons * 10).isLessThanOrEqualTo(beacons * 19);
-        assertThat(out.toLowerCase(Locale.ROOT)).contains("broker thread");
     }
 
     @Test
@@ -98,7 +87,6 @@ class BenchCommandTest {
     void badNumbersAreInputErrors() {
         assertThat(Main.execute("bench", "flight", "--drones", "0")).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(Main.execute("bench", "flight", "--drones", "2", "--speedup", "-1")).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(Main.execute("bench", "broker", "--drones", "5", "--duration", "0")).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(Main.execute("bench", "flight", "--drones", "2", "--clock", "virtual", "--speedup", "2"))
                 .isEqualTo(Main.EXIT_BAD_INPUT);
     }

@@ -23,9 +23,6 @@ final class ChildCli implements AutoCloseable {
 
     /** A socket of the child: protocol (udp, tcp), local address and port as the kernel shows them. */
     record BoundSocket(String protocol, String address, int port) {
-        boolean loopback() {
-            return address.startsWith("127.") || address.equals("::1") || address.equals("::ffff:127.0.0.1");
-        }
     }
 
     private final Process process;

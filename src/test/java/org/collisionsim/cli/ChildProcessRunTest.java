@@ -18,7 +18,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
 /**
- * {@code collisionsim run} as a user starts it, in its own process: every socket it opens is bound to loopback
+ * {@code collisionsim run} as a user starts it, in its own process: on the emulator it binds no socket at all
  * (read from /proc/net while it flies), and SIGTERM in any phase lands it, stops every vehicle and leaves complete
  * results with outcome {@code interrupted} (exit 130).
  */
@@ -46,7 +46,7 @@ class ChildProcessRunTest {
     }
 
     @Test
-    void everySocketOfARunIsBoundToLoopback() throws Exception {
+    void aPacedRunOnTheEmulatorBindsNoSocketAtAll() throws Exception {
         Set<ChildCli.BoundSocket> seen = new HashSet<>();
         try (ChildCli cli = run(tinyScenario(temp), "5")) { // low: the run must get through every phase
             while (cli.process().isAlive()) {
@@ -55,9 +55,8 @@ class ChildProcessRunTest {
             }
             assertThat(cli.waitFor(5)).as(cli.output()).isZero();
         }
-        // controller, Broker, the emulated copter and the drone's Beaconing at least
-        assertThat(seen).as("sockets seen").hasSizeGreaterThanOrEqualTo(4).allSatisfy(s ->
-                assertThat(s.loopback()).as("%s bound to loopback", s).isTrue());
+        // one engine: the emulator, the controller and the radio meet in memory, paced or not
+        assertThat(seen).as("sockets seen").isEmpty();
     }
 
     @Test

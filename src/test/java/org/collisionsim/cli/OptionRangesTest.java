@@ -65,9 +65,7 @@ class OptionRangesTest {
             "emulate --home 39.48,-0.35,0,0 --drones 256 | --drones: must be in [1, 255], got 256",
             "emulate --home 39.48,-0.35,0,720 | --home: altitude must be",
             "bench flight --drones 0 | --drones: must be in [1, 32767], got 0",
-            "bench flight --drones 2 --duration 0 | --duration: must be a number in (0, 86400]",
-            "bench broker --drones 40000 | --drones: must be in [1, 32767], got 40000",
-            "bench broker --drones 2 --area -5 | --area: must be a number in (0, 1000000]"})
+            "bench flight --drones 2 --duration 0 | --duration: must be a number in (0, 86400]"})
     void otherCommandsCheckTheirOptionsToo(String line, String message) {
         badInput(Cli.execute(line.split(" ")), message);
     }

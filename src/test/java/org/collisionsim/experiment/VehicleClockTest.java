@@ -13,6 +13,7 @@ import org.collisionsim.vehicle.VehicleBackend;
 import org.collisionsim.vehicle.MavEndpoint;
 import org.collisionsim.vehicle.emulator.EmulatorHost;
 import org.collisionsim.vehicle.emulator.HostedCopter;
+import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.vehicle.emulator.EmulatorOptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.parallel.ResourceLock;
@@ -35,8 +36,8 @@ class VehicleClockTest {
     void aLaggingVehicleStillReportsItsOwnFlightTime() throws Exception {
         Flights.Log log = new Flights.Log();
         RunResult r = new Runner((spec, scheduler) -> new Lagging(laggingHost(spec.experiment().speedup())))
-                .run(Flights.scaled(Flights.spec(Flights.scenario("1-perpendicular"), temp, temp.resolve("out"),
-                        false, Experiment.CollisionPolicy.STOP)), log);
+                .run(outsideTheJvm(Flights.scaled(Flights.spec(Flights.scenario("1-perpendicular"), temp,
+                        temp.resolve("out"), false, Experiment.CollisionPolicy.STOP))), log);
 
         assertThat(r.outcome()).as(log::toString).isEqualTo("completed");
         for (DroneResult d : r.drones()) {
@@ -52,9 +53,15 @@ class VehicleClockTest {
         assertThat(log.toString()).contains("times are read from its own clock");
     }
 
+    /** A backend whose vehicles the controller reaches over sockets, as SITL's. */
+    private static RunSpec outsideTheJvm(RunSpec spec) {
+        return new RunSpec(spec.scenario(), SitlBackend.NAME, spec.experiment(), spec.sitlBinary(), spec.configDir(),
+                spec.outDir(), spec.protocol(), spec.medium(), spec.link(), spec.collisions(), spec.vehicles());
+    }
+
     private static EmulatorHost laggingHost(double speedup) {
         try {
-            return new EmulatorHost(speedup * LAG, EmulatorOptions.arduCopter357());
+            return new EmulatorHost(speedup * LAG, EmulatorOptions.arduCopter357(), w -> { });
         } catch (java.io.IOException e) {
             throw new java.io.UncheckedIOException(e);
         }

@@ -22,23 +22,23 @@ class DroneLandTest {
 
     @Test
     void aLoiterRequestedBeforeLandOrAnOrderAfterItIsRefused() {
-        CompletableFuture<CommandResult> loiter = drone.setMode(CopterMode.LOITER);
-        CompletableFuture<CommandResult> land = drone.land();
-        CompletableFuture<CommandResult> resume = drone.setMode(CopterMode.AUTO);
+        CompletableFuture<CommandResult> loiter = drone.action().setMode(CopterMode.LOITER);
+        CompletableFuture<CommandResult> land = drone.action().land();
+        CompletableFuture<CommandResult> resume = drone.action().setMode(CopterMode.AUTO);
         packet();
         assertThat(loiter).isCompletedWithValue(CommandResult.DENIED);
         assertThat(resume).isCompletedWithValue(CommandResult.DENIED);
         assertThat(land).as("in flight, waiting for the drone's answer").isNotDone();
-        assertThat(drone.land()).as("LAND again is still allowed").isNotDone();
+        assertThat(drone.action().land()).as("LAND again is still allowed").isNotDone();
     }
 
     @Test
     void ordersQueuedInTheTrackerBehindTheOneInFlightAreCancelledByLand() {
-        CompletableFuture<CommandResult> inFlight = drone.setMode(CopterMode.LOITER);
-        CompletableFuture<CommandResult> queued = drone.setMode(CopterMode.GUIDED);
+        CompletableFuture<CommandResult> inFlight = drone.action().setMode(CopterMode.LOITER);
+        CompletableFuture<CommandResult> queued = drone.action().setMode(CopterMode.GUIDED);
         packet();
         assertThat(queued).isNotDone();
-        CompletableFuture<CommandResult> land = drone.land();
+        CompletableFuture<CommandResult> land = drone.action().land();
         packet();
         assertThat(queued).isCompletedWithValue(CommandResult.DENIED);
         assertThat(inFlight).as("already sent: its answer decides it").isNotDone();

@@ -37,6 +37,6 @@ class DronePositionTest {
         receive(GlobalPositionInt.builder().timeBootMs(10_000).lat(1).lon(1).build());
         clock.advance(Duration.ofSeconds(20));
         receive(GlobalPositionInt.builder().timeBootMs(20_000).lat(1).lon(1).build());
-        assertThat(drone.vehicleClockRate()).isEqualTo(0.5);
+        assertThat(drone.telemetry().vehicleClockRate()).isEqualTo(0.5);
     }
 }

@@ -59,12 +59,12 @@ class LandCancelsCompositesTest {
     void aLandOrderedDuringTheStartSequenceStopsItsRemainingSteps() {
         heartbeat();
         drainSent();
-        CompletableFuture<CommandResult> start = drone.startMission(10, 1);
+        CompletableFuture<CommandResult> start = drone.action().startMission(10, 1);
         heartbeat(); // orders go out as packets arrive
         assertThat(drainSent()).anySatisfy(p -> assertThat(p).isInstanceOfSatisfying(CommandLong.class,
                 c -> assertThat(c.command().entry()).isEqualTo(MavCmd.MAV_CMD_DO_CHANGE_SPEED)));
 
-        drone.land();
+        drone.action().land();
         heartbeat();
         ack(MavCmd.MAV_CMD_DO_CHANGE_SPEED);
         heartbeat();

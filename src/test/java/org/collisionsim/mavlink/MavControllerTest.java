@@ -81,38 +81,38 @@ class MavControllerTest {
         InetSocketAddress peerAddress = peer.startUdp(controller.udpAddress());
         Drone drone = controller.attach(1, new MavEndpoint.Udp(peerAddress));
         List<String> texts = new java.util.concurrent.CopyOnWriteArrayList<>();
-        drone.addListener(new DroneListener() {
+        drone.telemetry().addListener(new DroneListener() {
             @Override
             public void onStatusText(int severity, String text) {
                 texts.add(text);
             }
         });
 
-        await("position", () -> drone.online() && drone.state().hasPosition() && drone.state().gpsReady());
+        await("position", () -> drone.telemetry().online() && drone.state().hasPosition() && drone.state().gpsReady());
         assertThat(drone.state().position().latDeg()).isCloseTo(39.4800229, org.assertj.core.data.Offset.offset(1e-6));
         assertThat(drone.state().velocityNorthMps()).isEqualTo(1.0);
         assertThat(drone.state().headingDeg()).isEqualTo(90.0);
 
-        assertThat(result(drone.setup(MISSION, 500_000_000f))).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.mission().setup(MISSION, 500_000_000f))).isEqualTo(CommandResult.OK);
         assertThat(peer.mission).hasSize(4);
         assertThat(peer.receivedOf(ParamSet.class).get(0).paramId()).isEqualTo("BATT_CAPACITY");
         assertThat(peer.receivedOf(io.dronefleet.mavlink.common.MissionItem.class)
                 .stream().filter(i -> i.seq() == 2)).hasSizeGreaterThanOrEqualTo(2); // lost once, sent again
 
-        assertThat(result(drone.takeOffSequence(20))).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().takeOffSequence(20))).isEqualTo(CommandResult.OK);
         assertThat(peer.armed).isTrue();
         assertThat(texts).contains("PreArm: Waiting for Nav Checks");
         assertThat(peer.receivedOf(SetMode.class)).isNotEmpty(); // DO_SET_MODE was unsupported
         await("armed GUIDED in the snapshot", () -> drone.state().armed() && drone.state().mode() == CopterMode.GUIDED);
 
-        assertThat(result(drone.startMission(10, 1))).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().startMission(10, 1))).isEqualTo(CommandResult.OK);
         assertThat(drone.state().mode()).isEqualTo(CopterMode.AUTO);
 
-        assertThat(result(drone.stop())).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().stop())).isEqualTo(CommandResult.OK);
         assertThat(drone.state().mode()).isEqualTo(CopterMode.LOITER);
         await("throttle override repeated", () -> peer.throttleOverrides.get() >= 3);
         assertThat(peer.receivedOf(io.dronefleet.mavlink.minimal.Heartbeat.class)).isNotEmpty(); // ground station
-        assertThat(result(drone.releaseControl())).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().releaseControl())).isEqualTo(CommandResult.OK);
 
         MavStats stats = controller.stats();
         assertThat(stats.received()).isPositive();
@@ -133,8 +133,8 @@ class MavControllerTest {
         Drone droneTwo = controller.attach(2, new MavEndpoint.Udp(MavEndpoint.Udp.ANY_SENDER));
         Drone droneThree = controller.attach(3, new MavEndpoint.Udp(MavEndpoint.Udp.ANY_SENDER));
 
-        await("both online", () -> droneTwo.online() && droneThree.online());
-        assertThat(result(droneThree.setup(MISSION, 500_000_000f))).isEqualTo(CommandResult.OK);
+        await("both online", () -> droneTwo.telemetry().online() && droneThree.telemetry().online());
+        assertThat(result(droneThree.mission().setup(MISSION, 500_000_000f))).isEqualTo(CommandResult.OK);
 
         assertThat(three.mission).hasSize(4);
         assertThat(two.mission).isEmpty(); // the answers went back to the sender of system 3 only
@@ -160,23 +160,23 @@ class MavControllerTest {
         peer.loseItemOnce.add(3);
         peer.startTcp(new InetSocketAddress(lateHost, port)); // after the controller began trying
 
-        await("online", drone::online);
-        assertThat(result(drone.uploadMission(MISSION))).isEqualTo(CommandResult.OK);
+        await("online", drone.telemetry()::online);
+        assertThat(result(drone.mission().upload(MISSION))).isEqualTo(CommandResult.OK);
         assertThat(peer.receivedOf(MissionCount.class)).hasSizeGreaterThanOrEqualTo(2); // the first was ignored
         assertThat(peer.receivedOf(MissionItemInt.class)).hasSizeGreaterThanOrEqualTo(6);
         assertThat(peer.receivedOf(io.dronefleet.mavlink.common.MissionItem.class)).isEmpty();
 
-        MissionDownload read = result(drone.downloadMission());
+        MissionDownload read = result(drone.mission().download());
         assertThat(read.result()).isEqualTo(CommandResult.OK);
         assertThat(read.items()).hasSize(4);
         for (int seq = 0; seq < 4; seq++) {
             assertThat(MissionMessages.sameItem(MISSION.get(seq), read.items().get(seq))).isTrue();
         }
 
-        assertThat(result(drone.setMode(CopterMode.GUIDED))).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().setMode(CopterMode.GUIDED))).isEqualTo(CommandResult.OK);
         assertThat(peer.receivedOf(SetMode.class)).isEmpty(); // DO_SET_MODE was enough
-        assertThat(result(drone.moveTo(new GeoPoint(39.4801, -0.3460, 20)))).isEqualTo(CommandResult.OK);
-        assertThat(result(drone.takeOff(5))).isEqualTo(CommandResult.DENIED); // not armed
+        assertThat(result(drone.action().moveTo(new GeoPoint(39.4801, -0.3460, 20)))).isEqualTo(CommandResult.OK);
+        assertThat(result(drone.action().takeOff(5))).isEqualTo(CommandResult.DENIED); // not armed
     }
 
     @Test
@@ -186,10 +186,10 @@ class MavControllerTest {
         ScriptedPeer b = peer();
         Drone droneA = controller.attach(1, new MavEndpoint.Udp(a.startUdp(controller.udpAddress())));
         Drone droneB = controller.attach(2, new MavEndpoint.Udp(b.startUdp(controller.udpAddress())));
-        await("both online", () -> droneA.online() && droneB.online());
+        await("both online", () -> droneA.telemetry().online() && droneB.telemetry().online());
 
-        CompletableFuture<CommandResult> fa = droneA.setParam("WPNAV_SPEED", 1000);
-        CompletableFuture<CommandResult> fb = droneB.setParam("WPNAV_SPEED", 500);
+        CompletableFuture<CommandResult> fa = droneA.action().setParam("WPNAV_SPEED", 1000);
+        CompletableFuture<CommandResult> fb = droneB.action().setParam("WPNAV_SPEED", 500);
         assertThat(result(fa)).isEqualTo(CommandResult.OK);
         assertThat(result(fb)).isEqualTo(CommandResult.OK);
         assertThat(a.receivedOf(ParamSet.class)).extracting(ParamSet::paramValue).containsOnly(1000f);
@@ -207,7 +207,7 @@ class MavControllerTest {
     void ordersFailWithLinkLostWhenTheControllerCloses() throws Exception {
         start();
         Drone drone = controller.attach(1, new MavEndpoint.Udp(new InetSocketAddress("127.0.0.1", 9))); // nobody
-        CompletableFuture<CommandResult> f = drone.arm();
+        CompletableFuture<CommandResult> f = drone.action().arm();
         controller.close();
         assertThat(result(f)).isEqualTo(CommandResult.LINK_LOST);
     }
@@ -221,7 +221,7 @@ class MavControllerTest {
             Drone drone = controller.attach(1, new MavEndpoint.Tcp(
                     new InetSocketAddress(loopback2, vehicle.getLocalPort())));
             try (java.net.Socket accepted = vehicle.accept()) {
-                CompletableFuture<CommandResult> pending = drone.arm(); // never answered
+                CompletableFuture<CommandResult> pending = drone.action().arm(); // never answered
                 controller.detach(drone);
                 assertThat(result(pending)).isEqualTo(CommandResult.LINK_LOST);
                 accepted.setSoTimeout(10_000);

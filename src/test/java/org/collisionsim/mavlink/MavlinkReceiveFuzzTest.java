@@ -35,10 +35,10 @@ class MavlinkReceiveFuzzTest {
     /** A drone with an upload, a download and a command in flight, as during set-up. */
     private Drone busyDrone() {
         Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { }, false, w -> { });
-        drone.uploadMission(List.of(MissionItem.waypoint(new GeoPoint(39.48, -0.35, 10))));
-        drone.downloadMission();
-        drone.arm();
-        drone.setParam("WPNAV_SPEED", 500);
+        drone.mission().upload(List.of(MissionItem.waypoint(new GeoPoint(39.48, -0.35, 10))));
+        drone.mission().download();
+        drone.action().arm();
+        drone.action().setParam("WPNAV_SPEED", 500);
         drone.tick();
         return drone;
     }

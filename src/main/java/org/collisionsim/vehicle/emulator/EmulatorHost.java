@@ -20,6 +20,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.Consumer;
 import java.time.Duration;
 import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
@@ -46,6 +47,7 @@ public final class EmulatorHost implements AutoCloseable {
     private final EventLoop loop;
     private final SimClock clock;
     private final EmulatorOptions options;
+    private final Consumer<String> warnings;
     private final CopterMaker maker;
     private final Selector selector;
     private final Thread thread;
@@ -55,8 +57,12 @@ public final class EmulatorHost implements AutoCloseable {
     private final AtomicLong badFramesOfClosed = new AtomicLong();
     private volatile boolean closed;
 
-    /** Starts serving at {@code speedup} simulated seconds per wall second (copters are added later). */
-    public EmulatorHost(double speedup, EmulatorOptions options) throws IOException {
+    /**
+     * Starts serving at {@code speedup} simulated seconds per wall second (copters are added later).
+     *
+     * @param warnings where what goes wrong with a socket or a copter is said (the command's standard error)
+     */
+    public EmulatorHost(double speedup, EmulatorOptions options, Consumer<String> warnings) throws IOException {
         this.loop = EventLoop.paced(speedup);
         this.clock = loop;
         this.options = options;
@@ -64,7 +70,8 @@ public final class EmulatorHost implements AutoCloseable {
         this.selector = Selector.open();
         loop.addIo(this::poll);
         loop.every(TICK, this::tick);
-        loop.onFailure(line -> System.err.println("warning: emulator host: " + line));
+        this.warnings = warnings;
+        loop.onFailure(line -> warnings.accept("emulator host: " + line));
         this.thread = new Thread(this::run, "emulator-host");
         thread.setDaemon(true);
         thread.start();
@@ -245,7 +252,7 @@ public final class EmulatorHost implements AutoCloseable {
             try {
                 selector.close();
             } catch (IOException e) {
-                System.err.println("warning: emulator selector did not close: " + e);
+                warnings.accept("emulator selector did not close: " + e);
             }
             for (Runnable r; (r = tasks.poll()) != null; ) {
                 r.run();
@@ -390,7 +397,7 @@ public final class EmulatorHost implements AutoCloseable {
                     return null;
                 });
             } catch (IOException e) {
-                System.err.println("warning: emulated copter did not close cleanly: " + e.getMessage());
+                warnings.accept("emulated copter did not close cleanly: " + e.getMessage());
             }
         }
     }
@@ -437,7 +444,7 @@ public final class EmulatorHost implements AutoCloseable {
             try {
                 channel.close();
             } catch (IOException e) {
-                System.err.println("warning: UDP socket did not close: " + e.getMessage());
+                warnings.accept("UDP socket did not close: " + e.getMessage());
             }
         }
     }
@@ -559,7 +566,7 @@ public final class EmulatorHost implements AutoCloseable {
             try {
                 client.close();
             } catch (IOException e) {
-                System.err.println("warning: TCP client socket did not close: " + e.getMessage());
+                warnings.accept("TCP client socket did not close: " + e.getMessage());
             }
             client = null;
             clientKey = null;
@@ -579,13 +586,13 @@ public final class EmulatorHost implements AutoCloseable {
                 try {
                     udp.close();
                 } catch (IOException e) {
-                    System.err.println("warning: UDP --out socket did not close: " + e.getMessage());
+                    warnings.accept("UDP --out socket did not close: " + e.getMessage());
                 }
             }
             try {
                 server.close();
             } catch (IOException e) {
-                System.err.println("warning: TCP server socket did not close: " + e.getMessage());
+                warnings.accept("TCP server socket did not close: " + e.getMessage());
             }
         }
     }

@@ -72,7 +72,7 @@ class EmulatorHostTest {
     @Test
     void udpCopterSendsHeartbeatsThenPositionsOnRequest() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357(), w -> { })) {
             gcs.setSoTimeout(200);
             HostedCopter v = host.addUdp(CopterHarness.HOME, 0, (InetSocketAddress) gcs.getLocalSocketAddress());
             InetSocketAddress drone = v.localAddress();
@@ -93,7 +93,7 @@ class EmulatorHostTest {
     @Test
     void udpCopterAnswersMavlink1PeersInMavlink1AndCountsBadFrames() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357(), w -> { })) {
             gcs.setSoTimeout(200);
             HostedCopter c = host.addUdp(CopterHarness.HOME, 0, (InetSocketAddress) gcs.getLocalSocketAddress());
             byte[] garbage = {(byte) 0xFE, 3, 0, 1, 1, 0, 1, 2, 3, 9, 9};
@@ -113,7 +113,7 @@ class EmulatorHostTest {
 
     @Test
     void tcpCopterServesOneClientAtATimeAndAcceptsTheNextAfterDisconnect() throws Exception {
-        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
+        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357(), w -> { })) {
             HostedCopter c = host.serveTcp(1, CopterHarness.HOME, 0,
                     new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
             for (int round = 0; round < 2; round++) {

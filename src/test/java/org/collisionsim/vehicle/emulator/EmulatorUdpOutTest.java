@@ -40,7 +40,7 @@ class EmulatorUdpOutTest {
     @Test
     void twoDronesSendToOneUdpAddressWithTheirOwnSystemIdsAndAnswerThere() throws Exception {
         try (DatagramSocket gcs = new DatagramSocket(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0));
-             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
+             EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357(), w -> { })) {
             gcs.setSoTimeout(100);
             InetSocketAddress out = (InetSocketAddress) gcs.getLocalSocketAddress();
             InetSocketAddress anyPort = new InetSocketAddress(InetAddress.getLoopbackAddress(), 0);
@@ -100,7 +100,7 @@ class EmulatorUdpOutTest {
                 print('systems', *sorted(seen), flush=True)
                 """);
         Process python = new ProcessBuilder("python3", script.toString()).redirectErrorStream(true).start();
-        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357())) {
+        try (EmulatorHost host = new EmulatorHost(1, EmulatorOptions.arduCopter357(), w -> { })) {
             var lines = python.inputReader(StandardCharsets.UTF_8);
             int port = Integer.parseInt(lines.readLine().strip());
             InetSocketAddress out = new InetSocketAddress(InetAddress.getLoopbackAddress(), port);

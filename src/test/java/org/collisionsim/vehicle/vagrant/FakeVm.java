@@ -231,7 +231,8 @@ final class FakeVm implements AutoCloseable {
             String[] out = value(args, "--out").split(":");
             int sysid = Integer.parseInt(value(args, "--sysid"));
             double speedup = Double.parseDouble(value(args, "--speedup"));
-            emulator = new EmulatorHost(speedup, EmulatorOptions.arduCopter357().withSystemId(sysid));
+            emulator = new EmulatorHost(speedup, EmulatorOptions.arduCopter357().withSystemId(sysid),
+                    w -> { });
             emulators.add(emulator);
             emulator.addUdp(new GeoPoint(Double.parseDouble(home[0]), Double.parseDouble(home[1]),
                     Double.parseDouble(home[2])), Double.parseDouble(home[3]),
