@@ -75,9 +75,6 @@ final class FlightOptions {
             description = "A jar of protocol plug-ins (repeatable); the jars of protocols/ are always loaded.")
     List<Path> protocolJars = new ArrayList<>();
 
-    @Option(names = "--broker-port", paramLabel = "PORT",
-            description = "UDP port of the Broker; 0 (default) picks a free one, so runs can share a machine.")
-    Integer brokerPort;
 
     @Option(names = "--start-jitter", paramLabel = "S", defaultValue = "0",
             description = "Each drone starts its mission after a random (seeded) delay of up to S simulated seconds "
@@ -186,13 +183,9 @@ final class FlightOptions {
         return catalog(protocolJars).configure(name, null);
     }
 
-    /** Where the Broker listens and how collisions are judged; --broker-port over the file's port. */
+    /** How collisions are judged (the protocol file's collision keys). */
     MediumConfig medium() throws InputException {
-        MediumConfig m = MediumConfig.load(protocolConfig);
-        if (brokerPort == null) {
-            return m;
-        }
-        return m.withBrokerPort(OptionRanges.count("--broker-port", brokerPort, 0, 65535));
+        return MediumConfig.load(protocolConfig);
     }
 
     /** The name --protocol picks, its aliases resolved. */

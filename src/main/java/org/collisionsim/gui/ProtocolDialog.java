@@ -35,11 +35,9 @@ final class ProtocolDialog extends CheckedDialog<Map<String, String>, ProtocolDi
     }
 
     private static final List<Group> GROUPS = List.of(
-            new Group("1. Broadcast", k -> k.startsWith("broker.")),
-            new Group("2. Beacons", k -> k.startsWith("beacon.")),
-            new Group("3. Collision check", k -> k.startsWith("collision.")),
-            new Group("4. Risk of collision and avoidance", k -> !k.startsWith("broker.") && !k.startsWith("beacon.")
-                    && !k.startsWith("collision.")));
+            new Group("1. Beacons", k -> k.startsWith("beacon.")),
+            new Group("2. Collision check", k -> k.startsWith("collision.")),
+            new Group("3. Risk of collision and avoidance", k -> !k.startsWith("beacon.") && !k.startsWith("collision.")));
 
     private final SettingsCheck checker;
     private final SettingsCheck.ProtocolChoice protocol;

@@ -58,6 +58,8 @@ public final class MavController implements AutoCloseable {
     private Selector selector;
     private DatagramChannel udp;
     private ScheduledFuture<?> ticks;
+    /** While the selected keys are handled: the selector must not select again under them. */
+    private boolean polling;
 
     /** @param warnings where what goes wrong without failing an order is said (a refused arm, a closed socket) */
     public MavController(EventLoop loop, MavControllerConfig config, Consumer<String> warnings) {
@@ -221,22 +223,30 @@ public final class MavController implements AutoCloseable {
 
     /** What the sockets hold, waiting at most {@code waitWallNanos} for it (the loop's next deadline). */
     private boolean poll(long waitWallNanos) throws IOException {
-        int ready = waitWallNanos <= 0 ? selector.selectNow()
-                : selector.select(Math.max(1, (waitWallNanos + 999_999) / 1_000_000));
-        if (ready == 0) {
+        if (waitWallNanos <= 0) {
+            selector.selectNow();
+        } else {
+            selector.select(Math.max(1, (waitWallNanos + 999_999) / 1_000_000));
+        }
+        if (selector.selectedKeys().isEmpty()) {
             return false;
         }
-        for (SelectionKey key : selector.selectedKeys()) {
-            if (!key.isValid()) {
-                continue;
+        polling = true;
+        try {
+            for (SelectionKey key : selector.selectedKeys()) {
+                if (!key.isValid()) {
+                    continue;
+                }
+                if (key.channel() == udp) {
+                    readUdp();
+                } else {
+                    ((TcpPeer) key.attachment()).ready(key);
+                }
             }
-            if (key.channel() == udp) {
-                readUdp();
-            } else {
-                ((TcpPeer) key.attachment()).ready(key);
-            }
+        } finally {
+            selector.selectedKeys().clear();
+            polling = false;
         }
-        selector.selectedKeys().clear();
         return true;
     }
 
@@ -445,9 +455,11 @@ public final class MavController implements AutoCloseable {
 
         void closeChannel() {
             closeQuietly(channel);
-            if (key != null && selector.isOpen()) {
+            if (key != null && selector.isOpen() && !polling) {
                 try {
-                    selector.selectNow(); // a registered channel really closes only once its key leaves the selector
+                    // a registered channel really closes only once its key leaves the selector (the next select,
+                    // at once when not polling now)
+                    selector.selectNow();
                 } catch (IOException e) {
                     // the selector is going away with the run
                 }

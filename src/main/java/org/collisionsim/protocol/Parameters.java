@@ -12,17 +12,13 @@ import org.collisionsim.mission.InputFiles;
  * Reads a protocol's properties file ({@code key = value} or {@code key: value}, {@code #} or {@code !}
  * comments) against its {@link Parameter}s: an unknown or repeated key, an empty value, a value of the wrong
  * type or out of range is an {@link InputException} naming file, line and key. Keys the file does not set keep
- * their defaults. The keys of {@link #MEDIUM} (the Broker and the collision check, which the engine reads from
- * the same file) are accepted and left to the engine.
+ * their defaults. The keys of {@link #MEDIUM} (the collision check, which the engine reads from the same file) are
+ * accepted and left to the engine.
  */
 public final class Parameters {
 
-    /** The engine's keys every protocol file may set: where the Broker listens, how collisions are judged. */
+    /** The engine's keys every protocol file may set: how actual collisions are judged. */
     public static final List<Parameter> MEDIUM = List.of(
-            new Parameter("broker.address", "broker", Parameter.Type.TEXT, "", "127.0.0.1", 0, 0,
-                    "Where the Broker (the simulated radio medium) listens"),
-            Parameter.number("broker.port", Parameter.Type.INTEGER, "", "0", 0, 65535,
-                    "The Broker's UDP port (0, the default: any free one, so runs can share a machine)"),
             Parameter.number("collision.checkPeriodMs", Parameter.Type.MILLIS, "ms", "500", 1,
                     Double.POSITIVE_INFINITY, "Period of the check for actual collisions"),
             Parameter.number("collision.distanceM", Parameter.Type.DECIMAL, "m", "5", 0, Double.POSITIVE_INFINITY,

@@ -56,7 +56,7 @@ final class Cli {
      */
     static Path protocolConfig(Path dir) throws IOException {
         Path file = dir.resolve("protocol.properties");
-        Files.writeString(file, "broker.port = 0\ncollision.checkPeriodMs = 100\n");
+        Files.writeString(file, "collision.checkPeriodMs = 100\n");
         return file;
     }
 }

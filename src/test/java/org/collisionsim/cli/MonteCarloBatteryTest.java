@@ -98,7 +98,7 @@ class MonteCarloBatteryTest {
         Cli.copyScenario("1-perpendicular", dir);
         for (String[] bad : List.of(new String[] {"--runs", "0"}, new String[] {"--jobs", "0"},
                 new String[] {"--executor", "pbs"}, new String[] {"--start-jitter", "-1"},
-                new String[] {"--wind", "5"}, new String[] {"--wind", "5,400"}, new String[] {"--broker-port", "70000"},
+                new String[] {"--wind", "5"}, new String[] {"--wind", "5,400"},
                 new String[] {"--array-size", "0"})) {
             Path out = temp.resolve("out-" + bad[0].substring(2) + bad[1]);
             String[] args = {"battery", dir.toString(), bad[0], bad[1], "--out", out.toString()};

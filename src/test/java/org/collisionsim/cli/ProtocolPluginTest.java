@@ -127,7 +127,7 @@ class ProtocolPluginTest {
 
     private Path config(String extra) throws Exception {
         Path file = temp.resolve("hello.properties");
-        Files.writeString(file, "broker.port = 0\nhello.periodMs = 200\n" + extra);
+        Files.writeString(file, "hello.periodMs = 200\n" + extra);
         return file;
     }
 

@@ -47,7 +47,7 @@ final class Flights {
      */
     static Path protocolConfig(Path tempDir) throws IOException {
         Path file = tempDir.resolve("protocol.properties");
-        Files.writeString(file, "broker.address = 127.0.0.1\nbroker.port = 0\ncollision.checkPeriodMs = 100\n");
+        Files.writeString(file, "collision.checkPeriodMs = 100\n");
         return file;
     }
 

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.parallel.ResourceLock;
 import org.junit.jupiter.api.io.TempDir;
 
-/** Two protocol runs started at once in one JVM, both on the default protocol configuration (Broker port 0). */
+/** Two protocol runs started at once in one JVM, both on the default protocol configuration: nothing shared. */
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class SharedMachineTest {
 
@@ -24,8 +24,7 @@ class SharedMachineTest {
     Path temp;
 
     @Test
-    void twoRunsWithTheDefaultBrokerPortBothComplete() throws Exception {
-        assertThat(MediumConfig.defaults().brokerAddress().getPort()).as("default port: any free one").isZero();
+    void twoRunsAtOnceInOneJvmBothComplete() throws Exception {
         Scenario scenario = Flights.scenario("1-perpendicular");
         ExecutorService pool = Executors.newFixedThreadPool(2);
         try {
@@ -35,7 +34,7 @@ class SharedMachineTest {
             for (int i = 0; i < 2; i++) {
                 RunResult r = runs.get(i).join();
                 assertThat(r.outcome()).as(logs.get(i)::toString).isEqualTo("completed");
-                assertThat(r.beacons().delivered()).as("beacons reached run %d's own broker", i).isPositive();
+                assertThat(r.beacons().delivered()).as("beacons reached run %d's own radios", i).isPositive();
                 assertThat(temp.resolve("run-" + i).resolve("summary.json")).exists();
             }
         } finally {

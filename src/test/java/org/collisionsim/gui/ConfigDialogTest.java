@@ -221,7 +221,7 @@ class ConfigDialogTest {
     /** Opens the configuration dialog (modal) off the test thread; its answer lands in the reference. */
     private static AtomicReference<Optional<ConfigDialog.Result>> open(DesktopSettings initial, SettingsCheck checker) {
         AtomicReference<Optional<ConfigDialog.Result>> answer = new AtomicReference<>();
-        DesktopSettings s = initial.withProtocol(Map.of("broker.port", "0", "collision.checkPeriodMs", "100"));
+        DesktopSettings s = initial.withProtocol(Map.of("collision.checkPeriodMs", "100"));
         SwingUtilities.invokeLater(() -> answer.set(new ConfigDialog(null, s, checker).ask()));
         return answer;
     }

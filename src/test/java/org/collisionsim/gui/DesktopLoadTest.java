@@ -54,7 +54,7 @@ class DesktopLoadTest {
             h.robot();
             // 40 m apart, each drone hears its neighbours (60 m range): bands on the map, no risk between them
             SettingsCheck check = new SettingsCheck(Map.of());
-            SettingsCheck.ProtocolChoice protocol = SettingsCheck.thesis(Map.of("broker.port", "0"));
+            SettingsCheck.ProtocolChoice protocol = SettingsCheck.thesis(Map.of());
             SettingsCheck.Checked checked = new SettingsCheck.Checked(grid(), DRONES, "emulated", 1, 5, 1,
                     new FixedRange(60), null, VehicleOptions.defaults(), 100, 1, true,
                     protocol.with(check.protocol(protocol)), List.of(SettingsCheck.THESIS));

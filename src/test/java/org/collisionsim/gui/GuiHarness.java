@@ -41,7 +41,6 @@ final class GuiHarness implements AutoCloseable {
     GuiHarness(Path temp) {
         // the Broker on any free port, so runs share the machine; the collision check often enough to catch two
         // head-on drones (closing at 20 m/s) inside 5 m
-        prefs.put("protocol.broker.port", "0");
         prefs.put("protocol.collision.checkPeriodMs", "100");
         context = new DesktopContext(prefs, Path.of("config"), temp.resolve("tiles"), temp.resolve("results"),
                 Map.of(), io, exited::countDown);

@@ -47,7 +47,7 @@ class ReplayTest {
         GuiHarness.assumeDisplay();
         DesktopSettings s = new DesktopSettings("emulated", "", "", "missions/thesis/2-head-on", List.of(), "", "2",
                 "127.0.0.1", "0", "100", "1", false, "80211a", "100", "5", "20", "1", "",
-                Map.of("broker.port", "0", "collision.checkPeriodMs", "100"), true, "thesis");
+                Map.of("collision.checkPeriodMs", "100"), true, "thesis");
         SettingsCheck.Checked checked = new SettingsCheck(Map.of()).check(s);
         results = Files.createDirectories(flown.resolve("2-head-on-off"));
         run = new Runner().run(checked.spec(checked.protocol(), Path.of("config"), results), ExperimentListener.SILENT);

@@ -1,6 +1,5 @@
 package org.collisionsim.protocol.thesis;
 
-import java.net.InetSocketAddress;
 import java.time.Duration;
 
 /**
@@ -8,7 +7,6 @@ import java.time.Duration;
  * {@code config/protocol.properties} holds the same values with their keys).
  */
 public record ProtocolConfig(
-        InetSocketAddress brokerAddress,
         Duration beaconPeriod,
         int beaconsPerRenewal,
         Duration beaconExpiration,
@@ -32,7 +30,6 @@ public record ProtocolConfig(
 
     public static ProtocolConfig defaults() {
         return new ProtocolConfig(
-                new InetSocketAddress("127.0.0.1", 0),
                 Duration.ofMillis(200), 5, Duration.ofSeconds(10), Duration.ofSeconds(25), Duration.ofMillis(500),
                 1.0, 50,
                 Duration.ofMillis(500), 5.0, 20.0,

@@ -25,7 +25,7 @@ import java.util.regex.Pattern;
  */
 public final class ProtocolConfigLoader {
 
-    private enum Kind { HOST, WHOLE, MILLIS, REAL }
+    private enum Kind { WHOLE, MILLIS, REAL }
 
     /** Longest time any parameter may be: longer is a typo, and would overflow nanosecond arithmetic. */
     private static final long DAY_MS = 86_400_000L;
@@ -70,8 +70,6 @@ public final class ProtocolConfigLoader {
      * (0 disables the timed risk check, or would spin a scheduler); waits may be 0 (act at once).
      */
     private static final List<Key> KEYS = List.of(
-            new Key("broker.address", Kind.HOST, 0, false, 0, c -> c.brokerAddress().getHostString()),
-            whole("broker.port", 0, 65535, c -> c.brokerAddress().getPort()),
             millis("beacon.periodMs", 1, ProtocolConfig::beaconPeriod),
             whole("beacon.perRenewal", 1, 1000, ProtocolConfig::beaconsPerRenewal),
             millis("beacon.expirationMs", 1, ProtocolConfig::beaconExpiration),
@@ -152,9 +150,6 @@ public final class ProtocolConfigLoader {
         if (raw.isEmpty()) {
             throw new InputException(file, line, key.name() + ": missing value");
         }
-        if (key.kind() == Kind.HOST) {
-            return host(key, raw, file, line);
-        }
         double v;
         try {
             v = key.kind() == Kind.REAL ? Double.parseDouble(raw) : Long.parseLong(raw);
@@ -172,34 +167,8 @@ public final class ProtocolConfigLoader {
         };
     }
 
-    /** An IP address literal or {@code localhost}: a run binds it, so it is never looked up in DNS. */
-    private static String host(Key key, String raw, Path file, int line) throws InputException {
-        if (raw.equals("localhost") || isIpv4(raw) || isIpv6(raw)) {
-            return raw;
-        }
-        throw new InputException(file, line, key.name() + ": expected an IP address or localhost, got '" + raw + "'");
-    }
-
-    private static boolean isIpv4(String raw) {
-        return IPV4.matcher(raw).matches() && Arrays.stream(raw.split("\\.")).allMatch(o -> Integer.parseInt(o) <= 255);
-    }
-
-    /** In brackets the JDK parses an IPv6 literal or fails, without a lookup. */
-    private static boolean isIpv6(String raw) {
-        if (raw.indexOf(':') < 0 || raw.indexOf('[') >= 0 || raw.indexOf(']') >= 0) {
-            return false;
-        }
-        try {
-            InetAddress.getByName("[" + raw + "]");
-            return true;
-        } catch (UnknownHostException e) {
-            return false;
-        }
-    }
-
     private static ProtocolConfig build(Map<String, Object> v) {
         return new ProtocolConfig(
-                new InetSocketAddress((String) v.get("broker.address"), (Integer) v.get("broker.port")),
                 (Duration) v.get("beacon.periodMs"),
                 (Integer) v.get("beacon.perRenewal"),
                 (Duration) v.get("beacon.expirationMs"),
@@ -230,7 +199,6 @@ public final class ProtocolConfigLoader {
             String d = descriptions.getOrDefault(k.name(), "");
             String v = defaults.get(k.name());
             out.add(switch (k.kind()) {
-                case HOST -> new Parameter(k.name(), "broker", Parameter.Type.TEXT, "", v, 0, 0, d);
                 case REAL -> Parameter.number(k.name(), Parameter.Type.DECIMAL,
                         k.name().endsWith("Mps") ? "m/s" : "m", v, k.min(), k.max(), d);
                 case MILLIS -> Parameter.number(k.name(), Parameter.Type.MILLIS, "ms", v, k.min(), k.max(), d);

@@ -62,7 +62,7 @@ class MbcapTest {
         assertThat(p.parameters()).containsEntry("beacon.horizonMs", "10000").containsEntry("safe.distanceM", "6")
                 .containsEntry("risk.reactionTimeMs", "2000").containsEntry("beacon.periodMs", "200");
         Path file = temp.resolve("mbcap.properties");
-        Files.writeString(file, "broker.port = 0\nrisk.decelerationMps2 = 0\n");
+        Files.writeString(file, "risk.decelerationMps2 = 0\n");
         try {
             f.configure(file);
         } catch (InputException e) {

@@ -70,7 +70,7 @@ class BeaconPlannerTest {
     @Test
     void maxPointsCapsThePrediction() {
         ProtocolConfig c = ProtocolConfig.defaults();
-        ProtocolConfig few = new ProtocolConfig(c.brokerAddress(), c.beaconPeriod(), c.beaconsPerRenewal(),
+        ProtocolConfig few = new ProtocolConfig(c.beaconPeriod(), c.beaconsPerRenewal(),
                 c.beaconExpiration(), c.beaconHorizon(), c.hop(), c.minSpeedToPredictMps(), 7,
                 c.collisionCheckPeriod(), c.collisionDistanceM(), c.collisionAltitudeM(), c.riskDistanceM(),
                 c.riskAltitudeM(), c.riskTime(), c.maxDistanceToRiskM(), c.riskCheckPeriod(), c.safeDistanceM(),

@@ -7,7 +7,6 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
 import java.io.IOException;
-import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -43,13 +42,10 @@ class ProtocolConfigLoaderTest {
                 beacon.periodMs=100
                 risk.distanceM : 25.5
                 ! another comment style
-                broker.address = 127.0.0.2
-                broker.port = 0
                 beacon.maxPoints = 120
                 """));
         assertThat(c.beaconPeriod()).isEqualTo(Duration.ofMillis(100));
         assertThat(c.riskDistanceM()).isEqualTo(25.5);
-        assertThat(c.brokerAddress()).isEqualTo(new InetSocketAddress("127.0.0.2", 0));
         assertThat(c.maxPoints()).isEqualTo(120);
         assertThat(c.safeDistanceM()).isEqualTo(7.5);
         assertThat(c.deadlockTimeout()).isEqualTo(Duration.ofSeconds(120));
@@ -59,9 +55,9 @@ class ProtocolConfigLoaderTest {
     void propertiesRoundTripThroughAFile() throws Exception {
         ProtocolConfig c = ProtocolConfigLoader.load(write("safe.distanceM=9\nbeacon.perRenewal=3\nrisk.timeMs=750\n"));
         Map<String, String> props = ProtocolConfigLoader.toProperties(c);
-        assertThat(props).hasSize(ProtocolConfig.class.getRecordComponents().length + 1) // address is host + port
+        assertThat(props).hasSize(ProtocolConfig.class.getRecordComponents().length)
                 .containsEntry("safe.distanceM", "9.0").containsEntry("beacon.perRenewal", "3")
-                .containsEntry("risk.timeMs", "750").containsEntry("broker.port", "0");
+                .containsEntry("risk.timeMs", "750");
         String file = props.entrySet().stream().map(e -> e.getKey() + "=" + e.getValue()).collect(Collectors.joining("\n"));
         assertThat(ProtocolConfigLoader.load(write(file))).isEqualTo(c);
     }
@@ -84,11 +80,8 @@ class ProtocolConfigLoaderTest {
             "beacon.periodMs = 0               | beacon.periodMs: must be in [1, 86400000]",
             "beacon.periodMs = 0.2             | beacon.periodMs: not a whole number",
             "beacon.maxPoints = 121            | beacon.maxPoints: must be in [1, 120]",
-            "broker.port = 70000               | broker.port: must be in [0, 65535]",
+            "broker.port = 0                   | unknown key 'broker.port'",
             "beacon.periodMS = 200             | unknown key 'beacon.periodMS'",
-            "broker.address = no.such.host.invalid | broker.address: expected an IP address or localhost, got 'no.such.host.invalid'",
-            "broker.address = 256.1.1.1        | broker.address: expected an IP address",
-            "broker.address = fe:zz            | broker.address: expected an IP address",
             "just some words                   | expected key = value"})
     void badLinesNameFileLineAndKey(String line, String message) throws IOException {
         Path file = write("# header\nrisk.altitudeM = 40\n" + line + "\n");
@@ -104,12 +97,6 @@ class ProtocolConfigLoaderTest {
         String file = ProtocolConfigLoader.toProperties(ProtocolConfig.defaults()).entrySet().stream()
                 .map(e -> e.getKey() + " = " + e.getValue()).collect(Collectors.joining("\n"));
         assertThat(ProtocolConfigLoader.load(write(file))).isEqualTo(ProtocolConfig.defaults());
-    }
-
-    @Test
-    void anIpv6LiteralIsAnAddress() throws Exception {
-        assertThat(ProtocolConfigLoader.load(write("broker.address = ::1\n")).brokerAddress().getAddress()
-                .isLoopbackAddress()).isTrue();
     }
 
     @Test

@@ -65,7 +65,7 @@ class VagrantFlightTest {
     private RunSpec spec(VagrantTimeouts timeouts) throws Exception {
         Scenario scenario = new ScenarioLoader().load(SCENARIO, 5, null);
         Path protocol = tmp.resolve("protocol.properties");
-        Files.writeString(protocol, "broker.address = 127.0.0.1\nbroker.port = 0\n");
+        Files.writeString(protocol, "collision.checkPeriodMs = 500\n");
         VagrantOptions vms = new VagrantOptions(vm.fleet(), vm.vagrant.toString(), VmCommand.DEFAULT_TEMPLATE,
                 VagrantOptions.defaultKnownHosts(vm.fleet()), timeouts);
         return new RunSpec(scenario, VagrantBackend.NAME, ExperimentConfig.defaults(2, SPEEDUP, 5, 1), null,
@@ -227,7 +227,7 @@ class VagrantFlightTest {
 
         int exit = Main.execute(new PrintWriter(new StringWriter()), new PrintWriter(err, true), "battery",
                 dir.toString(), "--backend", "vagrant", "--vm-dir", vm.fleet().toString(), "--vagrant-bin",
-                vm.vagrant.toString(), "--speedup", "15", "--broker-port", "0", "--out", out.toString());
+                vm.vagrant.toString(), "--speedup", "15", "--out", out.toString());
 
         assertThat(exit).as(err.toString()).isZero();
         assertThat(Files.readAllLines(out.resolve("battery.log"))).hasSize(2)
