@@ -13,24 +13,25 @@ import java.util.Map;
 import java.util.random.RandomGenerator;
 
 /**
- * The Broker's pure core: simulated broadcast of the drones' datagrams (the beacons of SPEC §2, whatever a
- * protocol puts in them). For each frame it decides, per receiver, with the {@link LinkModel} on the sender →
- * receiver 3D distance, whether it arrives, and queues it for every receiver it reaches until that receiver's
- * radio takes it. A drone's position is the one its latest positioned frame carried, so a drone can receive once
- * it has sent a frame with a position.
+ * The radio medium's core: simulated broadcast of the drones' datagrams (the beacons of SPEC §2, whatever a
+ * protocol puts in them). For each frame, at the simulated instant it is sent, it decides per receiver with the
+ * {@link LinkModel} on the sender → receiver 3D distance whether it arrives, and queues it for every receiver it
+ * reaches until that receiver's radio takes it. A drone's position is the one its latest positioned frame carried,
+ * so a drone can receive once it has sent a frame with a position.
  *
  * <p>Made for a thousand drones at 5 Hz: receivers sit in a grid of cells as wide as the link's maximum range,
  * so only the 3 × 3 cells around the sender are looked at; the drones farther away are counted as lost without a
  * distance check. A frame's payload is shared by its receivers, so a decision allocates one small record. An inbox
- * no radio empties keeps only its newest {@link #INBOX_LIMIT} datagrams. Thread-safe: the Broker's receive thread
- * feeds it while the drones' radios take their datagrams.
+ * no radio empties keeps only its newest {@link #INBOX_LIMIT} datagrams. Synchronized, though a run feeds and
+ * empties it on its event loop's thread only.
  */
 public final class BeaconExchange {
 
     /**
      * Counters since start: frames received (sent by drones), link decisions taken (one per sender × other known
-     * drone), delivered, lost by the link model, malformed datagrams the Broker dropped, datagrams dropped
-     * from full inboxes, and foreign datagrams (from a sender that is none of the run's radios) it ignored.
+     * drone), delivered, lost by the link model, malformed frames the medium could not decode, datagrams dropped
+     * from full inboxes, and foreign datagrams: kept for the results' format, always 0 as every sender is one of
+     * the run's own radios.
      */
     public record Stats(long beacons, long decisions, long delivered, long lostByModel, long malformed,
                         long overflowed, long foreign) {
@@ -70,7 +71,7 @@ public final class BeaconExchange {
         return link;
     }
 
-    /** Broadcasts one frame received by the Broker at {@code nowNanos}. */
+    /** Broadcasts one frame a drone sent at the simulated instant {@code nowNanos}. */
     public synchronized void receive(RadioFrame frame, long nowNanos) {
         beacons++;
         Node sender = node(frame.senderId());
@@ -101,12 +102,12 @@ public final class BeaconExchange {
         lostByModel += others - arrived;
     }
 
-    /** Counts a datagram the Broker could not decode. */
+    /** Counts a frame the medium could not decode. */
     public synchronized void countMalformed() {
         malformed++;
     }
 
-    /** Counts a datagram from a sender the Broker does not know. */
+    /** Counts a datagram from a sender outside the run; the in-memory medium never calls it. */
     public synchronized void countForeign() {
         foreign++;
     }

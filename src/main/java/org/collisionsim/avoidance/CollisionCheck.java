@@ -9,7 +9,7 @@ import java.util.Map;
 import java.util.Optional;
 
 /**
- * The Broker's check for actual collisions (SPEC §8) on the drones' current positions (telemetry, not beacons):
+ * The engine's check for actual collisions (SPEC §8) on the drones' current positions (telemetry, not beacons):
  * a pair is a collision when closer than the collision distance horizontally and than the collision altitude
  * vertically. It also keeps the minimum 3D separation over the run, the figure that tells how close a protocol let
  * two drones come. Thread-safe.

@@ -7,7 +7,7 @@ import org.collisionsim.geo.UtmPoint;
 import org.collisionsim.protocol.Radio;
 
 /**
- * What a drone's radio puts on the Broker's socket: who sends, where it is (the medium needs it for the link
+ * What a drone's radio puts on the in-memory medium: who sends, where it is (the medium needs it for the link
  * model; the protocol's bytes need not carry it) and the protocol's payload, big-endian:
  * {@code sender short | positioned byte | 0 byte | x, y, z float (UTM, relative altitude) | payload}.
  *

@@ -14,8 +14,8 @@ import org.collisionsim.mission.InputException;
 import org.collisionsim.vehicle.vagrant.VagrantBackend;
 
 /**
- * Runs a plan's runs on J worker threads of this JVM. Each run has its own clock, Broker (on a free port),
- * emulator or SITL processes and controller, so runs share nothing but the CPU.
+ * Runs a plan's runs on J worker threads of this JVM. Each run has its own event loop (on its worker thread),
+ * in-memory radio, emulator or SITL processes and controller, so runs share nothing but the CPU.
  */
 public final class LocalExecutor {
 

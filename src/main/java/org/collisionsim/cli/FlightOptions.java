@@ -62,7 +62,7 @@ final class FlightOptions {
     String link;
 
     @Option(names = "--protocol-config", paramLabel = "FILE",
-            description = "The protocol's parameters, and the Broker's and collision keys (default: every default; "
+            description = "The protocol's parameters, and the engine's collision keys (default: every default; "
                     + "config/protocol.properties lists the thesis protocol's).")
     Path protocolConfig;
 

@@ -29,7 +29,7 @@ final class ProtocolsCommand implements Callable<Integer> {
             print(f.parameters());
             System.out.println();
         }
-        System.out.println("Every protocol's file may also set the Broker's and the collision check's keys:");
+        System.out.println("Every protocol's file may also set the collision check's keys:");
         print(Parameters.MEDIUM);
         System.out.println("\nPick one with --protocol NAME (on = thesis, off = none), set its parameters with "
                 + "--protocol-config FILE.");

@@ -22,7 +22,8 @@ public interface Avoidance extends AutoCloseable {
     /** Every parameter, for the results. */
     Map<String, String> describe();
 
-    void start(List<Drone> drones);
+    /** Starts on every drone of the fleet: each node gets its protocol context. */
+    void start(Fleet fleet);
 
     /** The test has begun: drones fly their missions now. */
     void testStarted(long simNanos);

@@ -78,7 +78,7 @@ public final class Experiment {
     private final RunControl control;
     private final Utm utm;
 
-    private final List<DroneRun> runs = new ArrayList<>();
+    private final Fleet fleet = new Fleet();
     private final List<CollisionRecord> collisions = new ArrayList<>();
     private final ProtocolStates states = new ProtocolStates();
     /** Pairs already reported: a pair that stays close is one collision, not one per check. */
@@ -154,11 +154,11 @@ public final class Experiment {
 
             enter(Phase.TEST_IN_PROGRESS);
             testStartNanos = clock.nanos();
-            runs.forEach(r -> r.testStarted(testStartNanos));
+            fleet.forEach(r -> r.testStarted(testStartNanos));
             collisionTask = scheduler.every(collisionCheckPeriod, this::checkCollisions);
             stateTask = scheduler.every(STATE_SAMPLE, this::sampleStates);
             awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.action().startMission(r.speedMps, 1)));
-            runs.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
+            fleet.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
             // Only now: a protocol's stop must not race the start orders in the drone's queue (LOITER before
             // AUTO would leave it flying its mission while its protocol believes it holds still).
             avoidance.testStarted(testStartNanos);
@@ -224,7 +224,7 @@ public final class Experiment {
     private void emitSnapshot() {
         long now = clock.nanos();
         List<DroneSnapshot> drones = new ArrayList<>();
-        for (DroneRun r : List.copyOf(runs)) {
+        for (DroneNode r : fleet.stream().toList()) {
             DroneState s = r.drone.state();
             GeoPoint p = s.hasPosition() ? s.position().withAltM(s.relativeAltM()) : null;
             drones.add(new DroneSnapshot(r.id, p, s.groundSpeedMps(), -s.velocityDownMps(), s.headingDeg(),
@@ -244,7 +244,7 @@ public final class Experiment {
 
     private void sampleStates() {
         long now = clock.nanos();
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             if (!r.landed()) {
                 String state = avoidance.view(r.id, now).state();
                 states.observe(r.id, now / 1e9, state);
@@ -254,14 +254,10 @@ public final class Experiment {
 
     private void startAvoidance() throws RunAbort {
         try {
-            avoidance.start(drones());
+            avoidance.start(fleet);
         } catch (UncheckedIOException e) {
             throw new RunAbort("the protocol did not start: " + e.getCause().getMessage());
         }
-    }
-
-    private List<Drone> drones() {
-        return runs.stream().map(r -> r.drone).toList();
     }
 
     private void startVehicles() throws RunAbort {
@@ -274,14 +270,14 @@ public final class Experiment {
                 v.close();
                 throw new RunAbort("drone " + id + " did not start: " + e.getMessage());
             } catch (RuntimeException e) {
-                v.close(); // not in runs yet: nobody else would
+                v.close(); // not in the fleet yet: nobody else would
                 throw e;
             }
             Drone d = controller.attach(id, v.endpoint());
-            DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
+            DroneNode run = new DroneNode(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
                     listener);
             d.telemetry().addListener(run);
-            runs.add(run);
+            fleet.add(run);
         }
         event(config.drones() + " " + backend.name() + " vehicles started");
     }
@@ -299,7 +295,7 @@ public final class Experiment {
      * Gives an order once this drone's start delay has passed (at once without start jitter). The delays are
      * drawn in drone id order from their own stream of the run's seed.
      */
-    private CompletableFuture<CommandResult> afterStartDelay(DroneRun r,
+    private CompletableFuture<CommandResult> afterStartDelay(DroneNode r,
             Supplier<CompletableFuture<CommandResult>> order) {
         long delayNanos = startDelaysNanos().get(r.id - 1);
         if (delayNanos == 0) {
@@ -329,13 +325,13 @@ public final class Experiment {
     }
 
     /** Sends one order to every drone at once and waits for all of them; any failure aborts. */
-    private void awaitCommands(String what, Function<DroneRun, CompletableFuture<CommandResult>> order)
+    private void awaitCommands(String what, Function<DroneNode, CompletableFuture<CommandResult>> order)
             throws RunAbort {
-        Map<DroneRun, CompletableFuture<CommandResult>> pending = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        Map<DroneNode, CompletableFuture<CommandResult>> pending = new LinkedHashMap<>();
+        for (DroneNode r : fleet) {
             pending.put(r, order.apply(r));
         }
-        for (Map.Entry<DroneRun, CompletableFuture<CommandResult>> e : pending.entrySet()) {
+        for (Map.Entry<DroneNode, CompletableFuture<CommandResult>> e : pending.entrySet()) {
             CommandResult result = waitFor(e.getValue());
             if (!result.ok()) {
                 throw new RunAbort("drone " + e.getKey().id + " " + what + " failed: " + result);
@@ -352,11 +348,11 @@ public final class Experiment {
         return f.exceptionally(t -> CommandResult.FAILED).join();
     }
 
-    private void awaitAll(String what, Duration timeout, Predicate<DroneRun> done) throws RunAbort {
+    private void awaitAll(String what, Duration timeout, Predicate<DroneNode> done) throws RunAbort {
         long deadline = clock.nanos() + timeout.toNanos();
         while (true) {
             checkVehiclesAlive();
-            List<DroneRun> waiting = runs.stream().filter(done.negate()).toList();
+            List<DroneNode> waiting = fleet.stream().filter(done.negate()).toList();
             if (waiting.isEmpty()) {
                 return;
             }
@@ -370,13 +366,13 @@ public final class Experiment {
 
     private void awaitLandings() throws RunAbort {
         long deadline = testStartNanos + config.testTimeout().toNanos();
-        while (!runs.stream().allMatch(DroneRun::landed)) {
+        while (!fleet.stream().allMatch(DroneNode::landed)) {
             checkVehiclesAlive();
             long now = clock.nanos();
             if (now > deadline) {
                 throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
             }
-            for (DroneRun r : runs) {
+            for (DroneNode r : fleet) {
                 if (r.landed() && !r.finishedMission() && !avoidance.emergencyLanded(r.id)) {
                     throw new RunAbort("drone " + r.id + " landed after waypoint " + r.waypointsReached() + " of "
                             + r.lastMissionSeq + ", before the end of its mission");
@@ -400,7 +396,7 @@ public final class Experiment {
 
     private void checkCollisions() {
         Map<Integer, UtmPoint> positions = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             DroneState s = r.drone.state();
             if (s.hasPosition() && !r.landed()) {
                 positions.put(r.id, utm.toUtm(s.position().withAltM(s.relativeAltM())));
@@ -424,14 +420,14 @@ public final class Experiment {
      * HEARTBEAT. Once LAND is confirmed (from a HEARTBEAT) the reported armed state is current.
      */
     private void landEveryone() {
-        Map<DroneRun, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        Map<DroneNode, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
+        for (DroneNode r : fleet) {
             if (!r.vehicle.died().isDone()) {
                 orders.put(r, r.drone.action().land().exceptionally(t -> CommandResult.FAILED));
             }
         }
         // a drone that did not confirm LAND (silent, refusing) is not waited for: its armed flag is stale
-        Predicate<DroneRun> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
+        Predicate<DroneNode> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
                 && orders.get(r).getNow(CommandResult.FAILED).ok();
         long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
         while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
@@ -446,7 +442,7 @@ public final class Experiment {
      * share one time line.
      */
     private void reportSlowVehicles() {
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             double rate = r.drone.telemetry().vehicleClockRate();
             if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
                 warn(String.format(Locale.ROOT, "drone %d ran at %.2f of the simulation clock "
@@ -468,7 +464,7 @@ public final class Experiment {
         if (fatal != null) {
             throw new RunAbort(fatal);
         }
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             CompletableFuture<String> died = r.vehicle.died();
             if (died.isDone()) {
                 throw new RunAbort("drone " + r.id + " died: " + died.getNow("unknown reason"));
@@ -509,7 +505,7 @@ public final class Experiment {
         List<DroneResult> drones = new ArrayList<>();
         double testEnd = 0;
         Map<Integer, Double> ownClock = new LinkedHashMap<>(); // vehicle seconds per simulated second, by id
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             long end = r.landed() ? r.landedNanos() : now;
             double flight = testStartNanos < 0 ? 0 : testTimeS(end);
             DroneStats stats = testStartNanos < 0 ? DroneStats.NONE : avoidance.stats(r.id, end);
@@ -563,7 +559,7 @@ public final class Experiment {
     }
 
     private void shutDown() {
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             controller.detach(r.drone); // first, so that the vehicle going away is no lost link
             r.vehicle.close();
         }

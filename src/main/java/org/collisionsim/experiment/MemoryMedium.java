@@ -12,8 +12,9 @@ import org.collisionsim.link.LinkModel;
 import org.collisionsim.protocol.Datagram;
 
 /**
- * The radio medium on virtual time: each datagram is framed as for the Broker, judged by the same link model
- * ({@link BeaconExchange}) the moment it is sent, and waits in the receivers' inboxes; no socket, no thread.
+ * Every run's radio medium: each datagram is framed with {@link RadioFrame}, judged by the link model
+ * ({@link BeaconExchange}) at the simulated instant it is sent, and waits in the receivers' inboxes; no socket,
+ * no thread.
  */
 final class MemoryMedium implements RadioMedium {
 

@@ -3,7 +3,6 @@ package org.collisionsim.experiment;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -35,14 +34,12 @@ public final class PluginAvoidance implements Avoidance {
     private final Map<Integer, List<MissionItem>> uploads;
     private final ExperimentListener listener;
     private final CallbackWatchdog watchdog;
-    private final List<PluginDrone> drones = new ArrayList<>();
-    private final Map<Integer, PluginDrone> byId = new HashMap<>();
-    private final Map<Integer, String> failures = new HashMap<>();
+    /** Where each drone's protocol lives (its node's {@code protocol}); empty until {@link #start}. */
+    private Fleet fleet = new Fleet();
     private boolean closed;
 
     /**
-     * @param medium  where the radios meet (e.g. the Broker, bound before the vehicles boot so a taken port fails
-     *                at once), or null when the protocol uses no radio; its owner closes it
+     * @param medium  where the radios meet (the in-memory medium), or null when the protocol uses no radio
      * @param uploads the mission each drone flies, as uploaded (seq 0 home), by drone id
      * @param watchdog watches the plug-in's callbacks; its owner closes it
      */
@@ -79,15 +76,16 @@ public final class PluginAvoidance implements Avoidance {
     }
 
     @Override
-    public void start(List<Drone> fleet) {
+    public void start(Fleet drones) {
+        fleet = drones;
         try {
-            for (Drone d : fleet) {
+            for (DroneNode node : fleet) {
+                Drone d = node.drone;
                 RadioMedium.DroneRadio radio = medium == null ? null : medium.open(d.id(),
                         PluginDrone.position(d, utm));
                 PluginDrone p = new PluginDrone(d, uploads.get(d.id()), utm, scheduler, radio, listener, watchdog,
-                        protocol.name(), why -> failed(d.id(), why));
-                drones.add(p);
-                byId.put(d.id(), p);
+                        protocol.name(), why -> failed(node, why));
+                node.protocol = p;
                 p.call("start", () -> {
                     p.instance = protocol.create(p);
                     p.instance.start();
@@ -99,20 +97,27 @@ public final class PluginAvoidance implements Avoidance {
         }
     }
 
-    private void failed(int droneId, String why) {
+    private void failed(DroneNode node, String why) {
         String line = "protocol " + protocol.name() + " " + why + "; it no longer runs on this drone";
-        failures.put(droneId, line);
-        listener.event("drone " + droneId + ": " + line, scheduler.clock().seconds());
-        PluginDrone p = byId.get(droneId);
-        if (p != null) {
-            p.close();
-        }
+        node.protocol.failedBecause(line);
+        listener.event("drone " + node.id + ": " + line, scheduler.clock().seconds());
+        node.protocol.close();
+    }
+
+    /** The protocol on drone {@code droneId}, null when it never started there. */
+    private PluginDrone on(int droneId) {
+        DroneNode node = fleet.get(droneId);
+        return node == null ? null : node.protocol;
+    }
+
+    private List<PluginDrone> started() {
+        return fleet.stream().map(n -> n.protocol).filter(p -> p != null).toList();
     }
 
     @Override
     public void testStarted(long simNanos) {
         if (!closed) {
-            drones.forEach(p -> {
+            started().forEach(p -> {
                 p.testStarted(simNanos);
                 p.call("testStarted", () -> p.instance.testStarted());
             });
@@ -121,7 +126,7 @@ public final class PluginAvoidance implements Avoidance {
 
     /** Asks the drone's protocol; the fallback when it never started or failed. */
     private <T> T ask(int droneId, String what, Function<DroneProtocol, T> question, T fallback) {
-        PluginDrone p = byId.get(droneId);
+        PluginDrone p = on(droneId);
         if (p == null) {
             return fallback;
         }
@@ -144,19 +149,20 @@ public final class PluginAvoidance implements Avoidance {
 
     @Override
     public boolean isHolding(int droneId) {
-        PluginDrone p = byId.get(droneId);
+        PluginDrone p = on(droneId);
         return p != null && p.holding();
     }
 
     @Override
     public boolean emergencyLanded(int droneId) {
-        PluginDrone p = byId.get(droneId);
+        PluginDrone p = on(droneId);
         return p != null && p.emergencyLanded();
     }
 
     @Override
     public String failure(int droneId) {
-        return failures.getOrDefault(droneId, "");
+        PluginDrone p = on(droneId);
+        return p == null ? "" : p.failure();
     }
 
     @Override
@@ -170,7 +176,7 @@ public final class PluginAvoidance implements Avoidance {
             return BeaconStats.NONE;
         }
         BeaconExchange.Stats s = medium.stats();
-        long sent = drones.stream().mapToLong(PluginDrone::radioSent).sum();
+        long sent = started().stream().mapToLong(PluginDrone::radioSent).sum();
         return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign());
     }
 
@@ -181,7 +187,7 @@ public final class PluginAvoidance implements Avoidance {
             return;
         }
         closed = true;
-        for (PluginDrone p : drones) {
+        for (PluginDrone p : started()) {
             p.closeOrders();
             p.call("testFinished", () -> {
                 if (p.instance != null) {

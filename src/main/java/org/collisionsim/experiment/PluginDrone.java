@@ -68,6 +68,8 @@ final class PluginDrone implements DroneContext {
     private final Set<ScheduledFuture<?>> timers = new HashSet<>();
     private boolean closed;
     private boolean failed;
+    /** The one line saying why the plug-in stopped on this drone, "" while it runs. */
+    private String failure = "";
     private boolean inCallback;
     private long testStartNanos = -1;
     /** Set before the plug-in's testFinished: from then on its orders are refused (the engine lands the drone). */
@@ -146,6 +148,14 @@ final class PluginDrone implements DroneContext {
 
     boolean failed() {
         return failed;
+    }
+
+    String failure() {
+        return failure;
+    }
+
+    void failedBecause(String line) {
+        failure = line;
     }
 
     private void fail(String why) {

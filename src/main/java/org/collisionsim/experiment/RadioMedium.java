@@ -8,8 +8,8 @@ import org.collisionsim.link.LinkModel;
 import org.collisionsim.protocol.Radio;
 
 /**
- * Where the drones' radios meet: the Broker over loopback UDP ({@link BrokerMedium}), or any other carrier of
- * the same link model (an in-memory one, say). The plug-ins see only their {@link Radio}.
+ * Where the drones' radios meet: in memory ({@link MemoryMedium}), the link model applied per sender →
+ * receiver. The plug-ins see only their {@link Radio}.
  */
 interface RadioMedium {
 

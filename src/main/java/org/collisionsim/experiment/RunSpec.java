@@ -14,7 +14,7 @@ import org.collisionsim.protocol.Protocol;
  * @param configDir    where config/ lives (the SITL defaults file)
  * @param outDir       where the results (and SITL logs) go
  * @param protocol     the protocol plug-in, configured ("none" for runs without one)
- * @param medium       where the Broker listens, how collisions are judged
+ * @param medium       how collisions are judged
  * @param vehicles     the controller's UDP address, the drone VMs, MAVProxy
  */
 public record RunSpec(Scenario scenario, String backend, ExperimentConfig experiment, Path sitlBinary,

@@ -129,8 +129,8 @@ public final class SettingsCheck {
         }
 
         /**
-         * The run: the chosen plug-in with these values, or none with the protocol off; the medium (Broker,
-         * collision check) from the same values, through the plug-in's and the engine's own loaders.
+         * The run: the chosen plug-in with these values, or none with the protocol off; the engine's collision
+         * check from the same values, through the plug-in's and the engine's own loaders.
          */
         public RunSpec spec(ProtocolChoice chosen, Path configDir, Path outDir) throws IOException, InputException {
             Scenario flown = new Scenario(scenario.name(), scenario.folder(), scenario.missions().subList(0, drones),

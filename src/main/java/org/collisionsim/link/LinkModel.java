@@ -3,7 +3,7 @@ package org.collisionsim.link;
 import java.util.random.RandomGenerator;
 
 /**
- * The wireless link between two drones (SPEC §7), applied by the Broker per sender → receiver. Randomness
+ * The wireless link between two drones (SPEC §7), applied by the radio medium per sender → receiver. Randomness
  * comes from the caller's generator, so a run with a fixed seed repeats.
  */
 public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a {
@@ -12,7 +12,7 @@ public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a {
     boolean delivered(double distanceM, RandomGenerator rng);
 
     /**
-     * A distance from which on nothing is ever delivered (infinite if none): the Broker need not look at
+     * A distance from which on nothing is ever delivered (infinite if none): the medium need not look at
      * receivers farther away.
      */
     double maxRangeM();

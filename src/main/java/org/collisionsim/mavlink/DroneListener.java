@@ -1,6 +1,6 @@
 package org.collisionsim.mavlink;
 
-/** Telemetry callbacks of one {@link Drone}. They run on the MAVLink I/O thread: be quick, never block. */
+/** Telemetry callbacks of one {@link Drone}. They run on the run's event loop thread: be quick, never block. */
 public interface DroneListener {
 
     default void onState(DroneState state) {

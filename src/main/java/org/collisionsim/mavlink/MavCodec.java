@@ -27,7 +27,7 @@ import java.util.function.IntPredicate;
  * {@link FrameSplitter}), so its end of input always falls on a frame boundary; a frame it rejects (bad CRC,
  * unknown message) is counted as dropped instead of vanishing silently. Sends with this end's ids and the
  * link's own sequence, in the MAVLink version the peer last spoke (as ArduPilot answers). Not
- * thread-safe: the I/O thread owns it; the counters may be read from anywhere.
+ * thread-safe: the loop's thread owns it; the counters may be read from anywhere.
  */
 public final class MavCodec {
 
@@ -58,7 +58,7 @@ public final class MavCodec {
     /** What the frames of the current {@link #decode} call gave; allocated only when there is one. */
     private List<MavlinkMessage<?>> decoded = List.of();
     private boolean sendV2;
-    // written by the I/O thread only, read by anyone for statistics
+    // written by the loop's thread only, read by anyone for statistics
     private volatile long received;
     private volatile long sent;
 
@@ -142,7 +142,7 @@ public final class MavCodec {
         } catch (EOFException rejected) {
             return false; // dronefleet skipped the frame (bad CRC, unknown id) and ran out of input
         } catch (IOException | RuntimeException e) {
-            // a payload it cannot read is as bad, and must not stop the I/O thread; its reader state is unknown
+            // a payload it cannot read is as bad, and must not stop the loop's thread; its reader state is unknown
             reader = newReader();
             return false;
         }

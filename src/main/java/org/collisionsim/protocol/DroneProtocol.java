@@ -1,11 +1,11 @@
 package org.collisionsim.protocol;
 
 /**
- * The protocol on one drone. The engine calls every method of one instance on that drone's own executor, one
- * call at a time (timers and order outcomes included), so an instance needs no locks of its own; different
- * drones run concurrently. A method that throws, or does not return within the engine's watchdog time (seconds
- * of wall time), is reported once for that drone and ends the protocol on it: the drone keeps its last order and
- * the run and the other drones go on. Never block: wait for an order with
+ * The protocol on one drone. The engine calls every method inline on the run's event loop thread, one call at a
+ * time for all drones (timers and order outcomes included), so an instance needs no locks of its own. A method
+ * that throws is reported once for that drone and ends the protocol on it only: the drone keeps its last order
+ * and the run and the other drones go on. One that loops or blocks stops the whole run, so the engine's watchdog
+ * voids the run after 10 s of CPU time or 10 s of waiting. Never block: wait for an order with
  * {@code thenAccept}, not {@code join}.
  */
 public interface DroneProtocol {

@@ -17,15 +17,15 @@ public interface Protocol {
     }
 
     /**
-     * Whether it talks over the {@link Radio}; a protocol that does not spares the run its Broker socket.
+     * Whether it talks over the {@link Radio}; a protocol that does not gets no radio on the medium.
      */
     default boolean usesRadio() {
         return true;
     }
 
     /**
-     * The protocol on one drone, made once every drone has a GPS fix. Called on that drone's own executor, like
-     * every later callback of the instance.
+     * The protocol on one drone, made once every drone has a GPS fix. Called inline on the run's event loop
+     * thread, like every later callback of the instance.
      */
     DroneProtocol create(DroneContext drone);
 }

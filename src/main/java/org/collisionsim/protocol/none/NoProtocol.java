@@ -34,7 +34,7 @@ public final class NoProtocol implements ProtocolFactory {
 
     @Override
     public Protocol configure(Path file) throws InputException {
-        Parameters.load(file, List.of()); // a file may set the Broker's and collision keys, nothing else
+        Parameters.load(file, List.of()); // a file may set the engine's collision keys, nothing else
         return new Run();
     }
 

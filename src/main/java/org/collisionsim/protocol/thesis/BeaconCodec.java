@@ -10,7 +10,7 @@ import java.util.Optional;
  * The beacon wire format of SPEC §8 (thesis figure 22), big-endian:
  * {@code id short | event short | numSeq int | mode short | idEv short | speed float | Δt long | n int |
  * n × (x, y, z float)}. Decoding rejects anything that is not exactly one well-formed beacon; it never throws
- * for bad input, so the Broker can count and skip it.
+ * for bad input, so the drone's inbox can count and skip it.
  */
 public final class BeaconCodec {
 

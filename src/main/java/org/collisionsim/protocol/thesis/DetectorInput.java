@@ -12,8 +12,8 @@ import org.collisionsim.geo.UtmPoint;
  * @param resumePath own beacon as it would be if the drone resumed its mission now: predicted positions from here
  *                   along the waypoints not yet passed at its cruise speed, fix now; null when not known (the
  *                   detector then checks {@code own} instead). Checked before every resume (docs/protocol.md)
- * @param neighbours newest unexpired beacon of each other drone, by drone id (the broker drops beacons older
- *                   than t1, so a missing id means "gone")
+ * @param neighbours newest unexpired beacon of each other drone, by drone id (the protocol's own inbox drops a
+ *                   beacon older than t1 from its arrival, so a missing id means "gone")
  */
 public record DetectorInput(UtmPoint position, double speedMps, TimedBeacon own, TimedBeacon resumePath,
                             Map<Integer, TimedBeacon> neighbours) {

@@ -243,7 +243,7 @@ public final class ThesisDrone implements DroneProtocol, BeaconSource, Avoidance
     /**
      * Orders are asynchronous: the detector goes on. One that did not take effect is given again while the
      * detector still stands by it (same state), {@link #ORDER_RETRIES} times, then the drone lands: never left
-     * for the deadlock timeout. Outcomes come on this drone's executor, like every callback.
+     * for the deadlock timeout. Outcomes come as callbacks on the run's loop, like every other.
      */
     private void order(String what, Supplier<CompletionStage<OrderOutcome>> send, int attempt) {
         ProtocolState givenIn = detector.state();

@@ -45,7 +45,7 @@ public final class ThesisProtocolFactory implements ProtocolFactory {
 
     @Override
     public List<Parameter> parameters() {
-        // The Broker's and collision keys are the engine's, listed apart (its own file may still set them).
+        // The engine's collision keys are listed apart (its own file may still set them).
         return ProtocolConfigLoader.parameters(DESCRIPTIONS).stream()
                 .filter(p -> Parameters.MEDIUM.stream().noneMatch(m -> m.key().equals(p.key()))).toList();
     }

@@ -1,8 +1,8 @@
 package org.collisionsim.protocol.thesis;
 
 /**
- * A beacon with the instant it was sent (own beacon) or received (a neighbour's: on the loopback broker the
- * delay is negligible, so receive time stands for send time).
+ * A beacon with the instant it was sent (own beacon) or received (a neighbour's: the medium delivers it at the
+ * simulated instant it was sent, so receive time is send time).
  *
  * @param beacon  the beacon
  * @param atNanos simulated nanoseconds when it was sent or received

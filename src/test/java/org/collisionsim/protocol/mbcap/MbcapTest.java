@@ -66,7 +66,7 @@ class MbcapTest {
         try {
             f.configure(file);
         } catch (InputException e) {
-            assertThat(e.getMessage()).isEqualTo(file + ":2: risk.decelerationMps2: must be [0.1, 20], got 0");
+            assertThat(e.getMessage()).isEqualTo(file + ":1: risk.decelerationMps2: must be [0.1, 20], got 0");
             return;
         }
         throw new AssertionError("a zero deceleration was accepted");

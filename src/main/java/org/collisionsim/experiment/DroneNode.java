@@ -15,11 +15,12 @@ import org.collisionsim.report.TrackSample;
 import org.collisionsim.vehicle.Vehicle;
 
 /**
- * One drone during a run: its vehicle, its controller handle, and what the experiment watches about it (waypoints
- * reached, progress, landing, track). Everything runs on the run's event loop: telemetry callbacks and the
- * experiment's checks alike.
+ * One drone of a run, and everything it is made of: its vehicle, its MAVLink {@link Drone} (connection, telemetry,
+ * actions, mission transfer), its protocol context and radio once the protocol starts, and what the experiment
+ * watches about it (waypoints reached, progress, landing, track). Everything runs on the run's event loop:
+ * telemetry callbacks and the experiment's checks alike.
  */
-final class DroneRun implements DroneListener {
+final class DroneNode implements DroneListener {
 
     /** Moving less than this is no progress. */
     private static final double PROGRESS_M = 1.0;
@@ -31,12 +32,14 @@ final class DroneRun implements DroneListener {
     final Drone drone;
     /** seq of the last item uploaded before the appended LAND. */
     final int lastMissionSeq;
+    /** The protocol on this drone (its context, radio, timers, orders); null until the protocol starts. */
+    PluginDrone protocol;
 
     private final SimClock clock;
     private final Utm utm;
     private final boolean recordTracks;
     private final ExperimentListener listener;
-    /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection on the MAVLink I/O thread. */
+    /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection per position report. */
     private final List<Report> track = new ArrayList<>();
 
     private boolean testRunning;
@@ -50,7 +53,7 @@ final class DroneRun implements DroneListener {
     private boolean reachedLand;
     private GeoPoint progressPoint;
 
-    DroneRun(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
+    DroneNode(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
              boolean recordTracks, ExperimentListener listener) {
         this.id = id;
         this.mission = mission;
