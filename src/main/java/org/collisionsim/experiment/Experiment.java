@@ -234,7 +234,7 @@ public final class Experiment {
         double minSep = collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM)
                 .orElse(Double.NaN);
         listener.snapshot(new FleetSnapshot(now / 1e9, testStartNanos < 0 ? Double.NaN : testTimeS(now), phase,
-                drones, collisions, minSep));
+                drones, collisions, minSep, loop.isPaced() ? loop.pacing() : null));
     }
 
     /** Each drone's protocol state over the test, sampled as the desktop's map shows it (protocol-states.csv). */

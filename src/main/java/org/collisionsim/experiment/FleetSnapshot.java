@@ -1,6 +1,7 @@
 package org.collisionsim.experiment;
 
 import java.util.List;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.report.CollisionRecord;
 
 /**
@@ -11,9 +12,10 @@ import org.collisionsim.report.CollisionRecord;
  * @param drones         by id, ascending
  * @param collisions     every collision so far
  * @param minSeparationM smallest 3D distance between two drones during the test so far (NaN when none yet)
+ * @param pacing         a paced run's pace so far (the speed-up asked and achieved); null on virtual time or replay
  */
 public record FleetSnapshot(double simS, double testTimeS, Phase phase, List<DroneSnapshot> drones,
-                            List<CollisionRecord> collisions, double minSeparationM) {
+                            List<CollisionRecord> collisions, double minSeparationM, EventLoop.Pacing pacing) {
 
     public FleetSnapshot {
         drones = List.copyOf(drones);

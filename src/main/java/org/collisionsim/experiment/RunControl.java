@@ -9,7 +9,7 @@ import java.util.Optional;
  */
 public final class RunControl {
 
-    private final boolean automatic;
+    private volatile boolean automatic;
     private volatile boolean takeOffGranted;
     private volatile boolean testGranted;
     private volatile String stopReason;
@@ -26,6 +26,14 @@ public final class RunControl {
     /** Waits at "ready to fly" and at "ready to begin test" until {@link #takeOff()} and {@link #startTest()}. */
     public static RunControl manual() {
         return new RunControl(false);
+    }
+
+    /**
+     * Switches between proceeding by itself and waiting for the two grants (the desktop's "automatic" tick): on, the
+     * run leaves each waiting phase at the instant it is ready, as on the command line.
+     */
+    public void automatic(boolean on) {
+        automatic = on;
     }
 
     public void takeOff() {

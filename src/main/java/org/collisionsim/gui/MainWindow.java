@@ -99,9 +99,12 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
         log.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
         automatic.setName("automatic");
         automatic.setSelected(settings.automatic());
+        // decided by the engine at the instant the drones are ready, as on the command line, not by a click the
+        // event thread makes later in wall time: a watched automatic run is the battery's run
+        control.automatic(settings.automatic());
         automatic.addActionListener(e -> {
             context.prefs().putBoolean("automatic", automatic.isSelected());
-            pressAutomatically();
+            control.automatic(automatic.isSelected());
         });
         takeOff.addActionListener(e -> {
             takeOff.setEnabled(false);
@@ -226,7 +229,6 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
                     - progress.getHeight() - 40);
             progress.setVisible(true);
         }
-        pressAutomatically();
     }
 
     @Override
@@ -250,10 +252,12 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
         s.drones().forEach(d -> states.observe(d.id(), s.simS(), d.protocol().state()));
         map.show(s);
         progress.show(s);
-        status.setText(String.format(Locale.ROOT, "%s · simulated %.1f s · test %s · min separation %s",
+        status.setText(String.format(Locale.ROOT, "%s · simulated %.1f s · test %s · min separation %s%s",
                 s.phase().label(), s.simS(), Double.isNaN(s.testTimeS()) ? "—"
                         : String.format(Locale.ROOT, "%.1f s", s.testTimeS()),
-                Double.isNaN(s.minSeparationM()) ? "—" : String.format(Locale.ROOT, "%.1f m", s.minSeparationM())));
+                Double.isNaN(s.minSeparationM()) ? "—" : String.format(Locale.ROOT, "%.1f m", s.minSeparationM()),
+                s.pacing() == null ? "" : String.format(Locale.ROOT, " · speed-up %.0f× asked, %.1f× achieved",
+                        s.pacing().requestedSpeedup(), s.pacing().achievedSpeedup())));
         if (!collisionShown && !s.collisions().isEmpty()) {
             collisionShown = true;
             collision(s.collisions().get(0));
@@ -277,17 +281,6 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
         dialog.setName("collision");
         dialog.setModal(false);
         dialog.setVisible(true);
-    }
-
-    private void pressAutomatically() {
-        if (!automatic.isSelected()) {
-            return;
-        }
-        if (phase == Phase.READY_TO_FLY && takeOff.isEnabled()) {
-            takeOff.doClick();
-        } else if (phase == Phase.READY_TO_BEGIN && startTest.isEnabled()) {
-            startTest.doClick();
-        }
     }
 
     /** SPEC §3: Take off at ready to fly, Start test at ready to begin test, Exit except while booting. */

@@ -51,8 +51,8 @@ final class ProtocolDialog extends CheckedDialog<Map<String, String>, ProtocolDi
 
         JPanel groups = new JPanel(new GridLayout(0, 2, 6, 6));
         for (Group g : GROUPS) {
-            Form form = new Form(g == GROUPS.get(3) && !SettingsCheck.THESIS.equals(protocol.name())
-                    ? "4. " + protocol.name() : g.title());
+            Form form = new Form(g == GROUPS.get(GROUPS.size() - 1) && !SettingsCheck.THESIS.equals(protocol.name())
+                    ? GROUPS.size() + ". " + protocol.name() : g.title());
             boolean any = false;
             for (Parameter p : protocol.parameters()) {
                 if (g.keys().test(p.key())) {

@@ -259,7 +259,7 @@ final class ReplayWindow extends JFrame {
         }
         double testS = t - testStartS;
         return new FleetSnapshot(t, testS >= 0 ? testS : Double.NaN, Phase.TEST_IN_PROGRESS, drones, collisions,
-                Double.NaN);
+                Double.NaN, null);
     }
 
     /** How many samples of {@code track} are at or before {@code t}. */

@@ -195,6 +195,12 @@ final class ResultsDialog extends JDialog {
         }
         s.append(String.format(Locale.ROOT, "<br>beacons %d sent, %d delivered, %d lost", r.beacons().sent(),
                 r.beacons().delivered(), r.beacons().lostByModel()));
+        if (r.pacing() != null) {
+            s.append("<br>pacing: ").append(r.pacing().describe());
+        }
+        for (String w : r.warnings()) {
+            s.append("<br>warning: ").append(w.replace("&", "&amp;").replace("<", "&lt;"));
+        }
         return s.append("</html>").toString();
     }
 

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.collisionsim.CpuHogs;
 import org.collisionsim.clock.ClockMode;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.report.RunResult;
@@ -35,11 +36,8 @@ class PacedRunTest {
         RunResult virtual = run("virtual", ClockMode.VIRTUAL, 1);
         RunResult at20 = run("paced-20", ClockMode.SCALED, 20);
         RunResult at50;
-        List<Process> hogs = hogs(2);
-        try {
+        try (CpuHogs hogs = new CpuHogs(2)) {
             at50 = run("paced-50", ClockMode.SCALED, 50);
-        } finally {
-            hogs.forEach(Process::destroyForcibly);
         }
 
         for (RunResult r : List.of(virtual, at20, at50)) {
@@ -116,22 +114,5 @@ class PacedRunTest {
             }
         }
         return kept;
-    }
-
-    /** Busy-looping processes, each pinned to one of the JVM's cores where taskset is there to pin it. */
-    static List<Process> hogs(int count) throws IOException {
-        List<Process> hogs = new ArrayList<>();
-        boolean taskset = Files.isExecutable(Path.of("/usr/bin/taskset"));
-        int cores = Runtime.getRuntime().availableProcessors();
-        for (int i = 0; i < count; i++) {
-            List<String> cmd = new ArrayList<>();
-            if (taskset) {
-                cmd.addAll(List.of("taskset", "-c", Integer.toString(i % cores)));
-            }
-            cmd.addAll(List.of("sh", "-c", "while :; do :; done"));
-            hogs.add(new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD)
-                    .start());
-        }
-        return hogs;
     }
 }

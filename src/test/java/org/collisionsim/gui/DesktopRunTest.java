@@ -141,6 +141,40 @@ class DesktopRunTest {
     }
 
 
+    /**
+     * One engine: what the desktop shows is what the command line measures. A watched automatic run of 2-head-on at
+     * speed-up 15 gives the virtual run's flight times and separation to the millisecond (the automatic tick used
+     * to press the buttons on the event thread, later in wall time, and so moved the take-off and the test start).
+     */
+    @Test
+    void aWatchedAutomaticRunIsTheCommandLinesVirtualRun() throws Exception {
+        RunResult virtual;
+        try (GuiHarness h = new GuiHarness(temp)) {
+            launchAutomatic(h, true);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(h.robot());
+            MainWindow window = (MainWindow) main.target();
+            AtomicReference<RunResult> watched = new AtomicReference<>();
+            GuiActionRunner.execute(() -> window.whenFinished(watched::set));
+            GuiHarness.await("the watched run to end", Duration.ofSeconds(240), () -> watched.get() != null);
+            RunResult r = watched.get();
+            Path cli = temp.resolve("cli-virtual");
+            Path values = GuiActionRunner.execute(window::runDir).resolve("protocol.properties"); // as the desktop set them
+            assertThat(org.collisionsim.cli.Main.execute("run", "missions/thesis/2-head-on", "--protocol-config",
+                    values.toString(), "--out", cli.toString())).isZero();
+            virtual = new org.collisionsim.report.ReportWriter().read(cli.resolve("summary.json"));
+            assertThat(r.outcome()).isEqualTo("completed");
+            assertThat(r.pacing().requestedSpeedup()).isEqualTo(15);
+            // summary.json keeps milliseconds: compare what it keeps
+            assertThat(r.drones()).extracting(d -> Math.round(d.flightTimeS() * 1000))
+                    .isEqualTo(virtual.drones().stream().map(d -> Math.round(d.flightTimeS() * 1000)).toList());
+            assertThat(Math.round(r.minSeparationM() * 1000)).isEqualTo(Math.round(virtual.minSeparationM() * 1000));
+            assertThat(r.drones()).extracting(d -> d.risksSolved())
+                    .isEqualTo(virtual.drones().stream().map(d -> d.risksSolved()).toList());
+            main.close();
+            assertThat(h.exited.await(30, TimeUnit.SECONDS)).isTrue();
+        }
+    }
+
     @Test
     void aCollisionWithTheProtocolOffShowsTheCollisionDialog() throws Exception {
         try (GuiHarness h = new GuiHarness(temp)) {

@@ -84,13 +84,27 @@ final class GuiHarness implements AutoCloseable {
         long deadline = System.nanoTime() + Duration.ofSeconds(30).toNanos();
         while (GuiActionRunner.execute(() -> dialog.target().isShowing())) {
             if (System.nanoTime() > deadline) {
-                throw new AssertionError("dialog '" + dialog.target().getName() + "' stayed open after " + button);
+                throw new AssertionError("dialog '" + dialog.target().getName() + "' stayed open after " + button
+                        + " (it says: " + GuiActionRunner.execute(() -> said(dialog.target())) + ")");
             }
             if (GuiActionRunner.execute(() -> b.target().isShowing() && b.target().isEnabled())) {
                 b.click();
             }
             pollFor(Duration.ofSeconds(3), () -> !GuiActionRunner.execute(() -> dialog.target().isShowing()));
         }
+    }
+
+    /** The texts of a window's labels: why a dialog refused to close. */
+    private static String said(java.awt.Container c) {
+        StringBuilder sb = new StringBuilder();
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JLabel l && l.getText() != null && !l.getText().isBlank()) {
+                sb.append('[').append(l.getText()).append(']');
+            } else if (child instanceof java.awt.Container inner) {
+                sb.append(said(inner));
+            }
+        }
+        return sb.toString();
     }
 
     /** Waits until the condition holds or the timeout passes, whichever comes first. */
