@@ -1,6 +1,7 @@
 package org.collisionsim.vehicle.emulator;
 
 import io.dronefleet.mavlink.MavlinkMessage;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import org.collisionsim.mavlink.MavCodec;
@@ -10,6 +11,9 @@ import org.collisionsim.mavlink.MavCodec;
  * in-memory link on virtual time): frames in are decoded and handed to the copter, what it queued is encoded.
  */
 final class CopterPort {
+
+    /** How often every copter of a driver (the run's backend, the emulate command's host) is advanced. */
+    static final Duration PHYSICS_TICK = Duration.ofMillis(20);
 
     private final EmulatedCopter copter;
     // ArduPilot speaks MAVLink 2 until it hears a MAVLink 1 ground station

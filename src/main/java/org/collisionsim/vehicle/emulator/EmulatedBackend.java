@@ -27,9 +27,6 @@ public final class EmulatedBackend implements VehicleBackend {
 
     public static final String NAME = "emulated";
 
-    /** The emulator host's physics tick, on simulated time here. */
-    private static final Duration TICK = Duration.ofMillis(20);
-
     private final SimScheduler scheduler;
     private final EmulatorOptions options;
     private final Duration linkLatency;
@@ -57,7 +54,7 @@ public final class EmulatedBackend implements VehicleBackend {
         this.faults = faults;
         this.faultStreams = new SplittableRandom(seed ^ FAULT_STREAM);
         this.maker = new CopterMaker(options);
-        this.ticks = scheduler.every(TICK, this::tick);
+        this.ticks = scheduler.every(CopterPort.PHYSICS_TICK, this::tick);
     }
 
     @Override

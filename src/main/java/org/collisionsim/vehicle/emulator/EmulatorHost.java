@@ -21,7 +21,6 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
-import java.time.Duration;
 import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.GeoPoint;
@@ -38,7 +37,6 @@ public final class EmulatorHost implements AutoCloseable {
 
     /** SITL instance i serves TCP 5760 + 10·i. */
     public static final int SITL_BASE_PORT = 5760;
-    private static final Duration TICK = Duration.ofMillis(20);
     private static final int MAX_DATAGRAM = 65_536;
     /** A TCP client that stops reading loses telemetry beyond this, as a full socket buffer would. */
     private static final int MAX_PENDING_TCP_BYTES = 256 * 1024;
@@ -69,7 +67,7 @@ public final class EmulatorHost implements AutoCloseable {
         this.maker = new CopterMaker(options);
         this.selector = Selector.open();
         loop.addIo(this::poll);
-        loop.every(TICK, this::tick);
+        loop.every(CopterPort.PHYSICS_TICK, this::tick);
         this.warnings = warnings;
         loop.onFailure(line -> warnings.accept("emulator host: " + line));
         this.thread = new Thread(this::run, "emulator-host");
