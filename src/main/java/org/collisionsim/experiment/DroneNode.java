@@ -1,5 +1,6 @@
 package org.collisionsim.experiment;
 
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import org.collisionsim.clock.SimClock;
@@ -45,6 +46,8 @@ final class DroneNode implements DroneListener {
     private boolean testRunning;
     private int waypointsReached;
     private long progressNanos;
+    /** The vehicle's own time (ms since boot) at the last progress, -1 while unknown. */
+    private long progressVehicleMs = -1;
     private long landedNanos = -1;
     /** The vehicle's own boot time (ms) at the start of the test and at its landing, -1 until known. */
     private long testStartVehicleMs = -1;
@@ -84,7 +87,7 @@ final class DroneNode implements DroneListener {
                 GeoPoint p = s.position().withAltM(s.relativeAltM());
                 if (progressPoint == null || Geodesy.distance3dM(p, progressPoint) >= PROGRESS_M) {
                     progressPoint = p;
-                    progressNanos = now;
+                    progressed(now);
                 }
             }
         }
@@ -104,7 +107,7 @@ final class DroneNode implements DroneListener {
             return;
         }
         waypointsReached = Math.max(waypointsReached, Math.min(seq, lastMissionSeq));
-        progressNanos = clock.nanos();
+        progressed(clock.nanos());
         listener.waypointReached(id, seq, clock.seconds());
     }
 
@@ -127,11 +130,32 @@ final class DroneNode implements DroneListener {
     /** Counts as progress: the protocol holds the drone on purpose. */
     void progressed(long nowNanos) {
         progressNanos = nowNanos;
+        progressVehicleMs = vehicleMs();
     }
 
-    long progressNanos() {
-        return progressNanos;
+    /** Whether it made no progress for {@code timeout}: on the run's clock and on its own (when it tells it). */
+    boolean stalled(long nowNanos, Duration timeout) {
+        return outlasted(progressNanos, progressVehicleMs, nowNanos, timeout);
     }
+
+    /** The vehicle's own time in its latest report (ms since boot), or -1 before one. */
+    long vehicleMs() {
+        return drone.telemetry().vehicleBootMs();
+    }
+
+    /**
+     * Whether {@code timeout} has passed since an instant (run's clock {@code sinceNanos}, vehicle's own clock
+     * {@code sinceVehicleMs}, -1 if unknown then) on both clocks: a vehicle outside the JVM that its host starves
+     * lives slower than the run's clock, and is judged on its own time. The emulator's own clock is the run's.
+     */
+    boolean outlasted(long sinceNanos, long sinceVehicleMs, long nowNanos, Duration timeout) {
+        if (nowNanos - sinceNanos <= timeout.toNanos()) {
+            return false;
+        }
+        long vehicleNow = vehicleMs();
+        return sinceVehicleMs < 0 || vehicleNow < 0 || vehicleNow - sinceVehicleMs > timeout.toMillis();
+    }
+
 
     boolean landed() {
         return landedNanos >= 0;

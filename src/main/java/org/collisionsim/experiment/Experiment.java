@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -348,17 +349,26 @@ public final class Experiment {
         return f.exceptionally(t -> CommandResult.FAILED).join();
     }
 
+    /** Waits until every drone is done; one that is not within the timeout, on both clocks, aborts the run. */
     private void awaitAll(String what, Duration timeout, Predicate<DroneNode> done) throws RunAbort {
-        long deadline = clock.nanos() + timeout.toNanos();
+        long since = clock.nanos();
+        Map<DroneNode, Long> sinceVehicleMs = new HashMap<>();
         while (true) {
             checkVehiclesAlive();
             List<DroneNode> waiting = fleet.stream().filter(done.negate()).toList();
             if (waiting.isEmpty()) {
                 return;
             }
-            if (clock.nanos() > deadline) {
-                throw new RunAbort("drone " + waiting.get(0).id + " did not reach " + what + " within "
-                        + timeout.toSeconds() + " s");
+            long now = clock.nanos();
+            for (DroneNode r : waiting) {
+                long vehicleMs = r.vehicleMs();
+                if (vehicleMs >= 0) {
+                    sinceVehicleMs.putIfAbsent(r, vehicleMs); // its own clock from its first report on
+                }
+                if (r.outlasted(since, sinceVehicleMs.getOrDefault(r, -1L), now, timeout)) {
+                    throw new RunAbort("drone " + r.id + " did not reach " + what + " within "
+                            + timeout.toSeconds() + " s");
+                }
             }
             pause();
         }
@@ -379,7 +389,7 @@ public final class Experiment {
                 }
                 if (avoidance.isHolding(r.id)) {
                     r.progressed(now);
-                } else if (!r.landed() && now - r.progressNanos() > config.stallTimeout().toNanos()) {
+                } else if (!r.landed() && r.stalled(now, config.stallTimeout())) {
                     throw new RunAbort("drone " + r.id + " made no progress for " + config.stallTimeout().toSeconds()
                             + " s");
                 }
