@@ -62,6 +62,13 @@ public record DesktopSettings(String backend, String sitlBinary, String vmFolder
                 tileUrl, values, automatic, protocolName);
     }
 
+    /** The number of drones as chosen in the configuration window. */
+    public DesktopSettings withDrones(String chosen) {
+        return new DesktopSettings(backend, sitlBinary, vmFolder, scenarioFolder, missionFiles, speedsFile, chosen,
+                host, port, refreshMs, minRedrawPx, protocolOn, link, fixedRangeM, minAltitudeM, speedup, seed,
+                tileUrl, protocol, automatic, protocolName);
+    }
+
     /** The speed-up as typed in the configuration window. */
     public DesktopSettings withSpeedup(String typed) {
         return new DesktopSettings(backend, sitlBinary, vmFolder, scenarioFolder, missionFiles, speedsFile, drones,

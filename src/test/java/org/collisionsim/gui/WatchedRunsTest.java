@@ -51,9 +51,10 @@ class WatchedRunsTest {
             Path cli = temp.resolve("cli-" + Path.of(scenario).getFileName());
             assertThat(Main.execute("run", scenario, "--out", cli.toString())).isZero();
             RunResult virtual = new ReportWriter().read(cli.resolve("summary.json"));
+            String drones = Integer.toString(virtual.drones().size());
             try (CpuHogs hogs = new CpuHogs(2)) {
                 for (String speedup : SPEEDUPS) {
-                    RunResult watched = watch(scenario, speedup);
+                    RunResult watched = watch(scenario, drones, speedup);
                     report.add(String.format(Locale.ROOT, "%s at %s×: %s, achieved %.2f×, events up to %.2f s late",
                             scenario, speedup, watched.outcome(), watched.pacing().achievedSpeedup(),
                             watched.pacing().maxLagWallS()));
@@ -69,10 +70,10 @@ class WatchedRunsTest {
         report.forEach(System.out::println);
     }
 
-    private RunResult watch(String scenario, String speedup) throws Exception {
+    private RunResult watch(String scenario, String drones, String speedup) throws Exception {
         try (GuiHarness h = new GuiHarness(temp.resolve("desktop-" + report(scenario, speedup)))) {
-            DesktopSettings settings = DesktopSettings.defaults().withScenarioFolder(scenario).withSpeedup(speedup)
-                    .withAutomatic(true);
+            DesktopSettings settings = DesktopSettings.defaults().withScenarioFolder(scenario).withDrones(drones)
+                    .withSpeedup(speedup).withAutomatic(true);
             SettingsCheck.Checked checked = new SettingsCheck(h.context.env(),
                     h.context.configDir().resolveSibling("protocols")).check(settings);
             AtomicReference<RunResult> result = new AtomicReference<>();
