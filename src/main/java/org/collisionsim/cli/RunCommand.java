@@ -6,6 +6,7 @@ import org.collisionsim.experiment.ConsoleProgress;
 import org.collisionsim.experiment.Experiment;
 import org.collisionsim.experiment.ExperimentConfig;
 import org.collisionsim.experiment.Outcome;
+import org.collisionsim.experiment.RunAbandoned;
 import org.collisionsim.experiment.Runner;
 import org.collisionsim.experiment.RunSpec;
 import org.collisionsim.experiment.VehicleOptions;
@@ -16,14 +17,19 @@ import org.collisionsim.report.RunResult;
 import org.collisionsim.report.SummaryText;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 /** {@code collisionsim run SCENARIO}: one headless experiment, from mission files to landing and results. */
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = "Fly one scenario folder and write its results. Exit codes: 0 completed, 2 bad input, "
                 + "3 collision, 4 aborted.")
 final class RunCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec command;
 
     @Parameters(paramLabel = "SCENARIO", description = "A scenario folder (mission.kml or *.waypoints/*.plan, "
             + "plus speeds.txt).")
@@ -50,7 +56,15 @@ final class RunCommand implements Callable<Integer> {
                 + " drones on " + spec.backend() + ", protocol " + spec.protocol().name() + ", " + flight.pace()
                 + "; results in " + spec.outDir());
         try (SignalStop signals = new SignalStop()) {
-            RunResult result = new Runner().run(spec, new ConsoleProgress(System.out, ""), signals.control());
+            RunResult result;
+            try {
+                result = new Runner().run(spec, new ConsoleProgress(System.out, ""), signals.control());
+            } catch (RunAbandoned e) {
+                System.out.flush();
+                command.commandLine().getErr().println("collisionsim: " + e.getMessage());
+                command.commandLine().getErr().flush();
+                return Outcome.ABORTED.exitCode();
+            }
             System.out.println();
             System.out.print(SummaryText.format(result));
             System.out.println("\nResults written to " + spec.outDir());

@@ -14,8 +14,8 @@ import java.util.concurrent.TimeUnit;
  * which grows when other processes load the machine: a callback that computes is judged on the CPU time its thread
  * consumed, one that waits (sleeping, blocked on a lock, parked) on the wall time it spent waiting. A verdict is kept
  * and the waiting thread interrupted; the run then fails, naming the plug-in ({@link #verdict}). A callback that
- * ignores the interrupt and never returns cannot be stopped inside the JVM: after {@code haltAfter} more the process
- * says why on standard error and exits, rather than hang or report a result it did not compute.
+ * ignores the interrupt and never returns cannot be stopped inside the JVM: {@link #stuck()} tells the run's owner
+ * to abandon the loop's thread once the verdict is {@code grace} old.
  */
 final class CallbackWatchdog implements AutoCloseable {
 
@@ -23,13 +23,13 @@ final class CallbackWatchdog implements AutoCloseable {
     static final Duration CPU_LIMIT = Duration.ofSeconds(10);
     /** A callback waiting this long (wall) is blocked: nothing a plug-in may wait for takes seconds. */
     static final Duration WAIT_LIMIT = Duration.ofSeconds(10);
-    static final Duration HALT_AFTER = Duration.ofSeconds(30);
+    /** After a verdict, how long a callback may take to return from its interrupt before its run is abandoned. */
+    static final Duration GRACE = Duration.ofSeconds(10);
     private static final long WATCH_MS = 100;
-    static final int EXIT_STUCK = 4;
 
     private final long cpuLimitNanos;
     private final long waitLimitNanos;
-    private final long haltAfterNanos;
+    private final long graceNanos;
     private final ThreadMXBean threads = ManagementFactory.getThreadMXBean();
     private final ScheduledExecutorService watcher;
 
@@ -41,13 +41,13 @@ final class CallbackWatchdog implements AutoCloseable {
     private volatile String verdict;
 
     CallbackWatchdog() {
-        this(CPU_LIMIT, WAIT_LIMIT, HALT_AFTER);
+        this(CPU_LIMIT, WAIT_LIMIT, GRACE);
     }
 
-    CallbackWatchdog(Duration cpuLimit, Duration waitLimit, Duration haltAfter) {
+    CallbackWatchdog(Duration cpuLimit, Duration waitLimit, Duration grace) {
         this.cpuLimitNanos = cpuLimit.toNanos();
         this.waitLimitNanos = waitLimit.toNanos();
-        this.haltAfterNanos = haltAfter.toNanos();
+        this.graceNanos = grace.toNanos();
         this.watcher = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, "protocol-watchdog");
             t.setDaemon(true);
@@ -76,6 +76,11 @@ final class CallbackWatchdog implements AutoCloseable {
         return verdict;
     }
 
+    /** Whether the stopped callback is still running {@code grace} after its verdict: it will not return. */
+    boolean stuck() {
+        return verdict != null && what != null && System.nanoTime() - verdictAtNanos > graceNanos;
+    }
+
     private void watch() {
         String label = what;
         Thread t = thread;
@@ -84,10 +89,6 @@ final class CallbackWatchdog implements AutoCloseable {
         }
         long now = System.nanoTime();
         if (verdict != null) {
-            if (now - verdictAtNanos > haltAfterNanos) {
-                System.err.println("error: " + verdict + ", and it did not return when interrupted; exiting");
-                Runtime.getRuntime().halt(EXIT_STUCK);
-            }
             return;
         }
         Thread.State state = t.getState();

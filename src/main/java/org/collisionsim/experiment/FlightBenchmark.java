@@ -145,7 +145,7 @@ public final class FlightBenchmark {
                 : Runner.emulator(s, loop, EmulatorOptions.arduCopter357().withGpsWarmup(GPS_WARMUP));
         try (RunAssembly run = new RunAssembly(spec, backends, meter, RunControl.automatic())) {
             meter.attach(run.loop(), run.controller());
-            RunResult result = run.experiment().run();
+            RunResult result = Runner.fly(run, "bench-flight");
             return meter.result(result, rssBaseline, MavControllerConfig.defaults().streamRateHz());
         }
     }

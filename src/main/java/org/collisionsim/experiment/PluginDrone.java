@@ -119,8 +119,8 @@ final class PluginDrone implements DroneContext {
 
     /** Runs a question (or callback) of the plug-in's; the fallback when it has failed, or fails now. */
     <T> T query(String what, Supplier<T> question, T fallback) {
-        if (failed) {
-            return fallback;
+        if (failed || watchdog.verdict() != null) {
+            return fallback; // a run the watchdog voided calls no plug-in again: it lands and ends
         }
         if (inCallback) {
             // one callback at a time: this one runs right after the current one, at the same instant

@@ -89,6 +89,10 @@ final class RunAssembly implements AutoCloseable {
         return loop;
     }
 
+    CallbackWatchdog watchdog() {
+        return watchdog;
+    }
+
     MavController controller() {
         return controller;
     }

@@ -4,6 +4,10 @@ import java.io.IOException;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.mission.MissionItem;
@@ -29,6 +33,9 @@ public final class Runner {
         VehicleBackend create(RunSpec spec, SimScheduler scheduler) throws InputException;
     }
 
+    /** How often the caller looks whether its run's loop thread is stuck. */
+    private static final long WAIT_MS = 200;
+
     private final ReportWriter writer = new ReportWriter();
     private final Backends backends;
 
@@ -50,13 +57,45 @@ public final class Runner {
         RunAssembly.check(spec);
         ReportWriter.checkWritable(spec.outDir()); // before anything flies, not after the flight
         try (RunAssembly run = new RunAssembly(spec, backends, listener, control)) {
-            RunResult result = run.experiment().run();
+            RunResult result = fly(run, spec.scenario().name());
             writer.write(result, routes(spec), spec.outDir());
             Map<Integer, List<ProtocolStates.Change>> states = run.experiment().protocolStates();
             if (!states.isEmpty()) {
                 ProtocolStates.write(states, spec.outDir()); // the replay colours drones by them
             }
             return result;
+        }
+    }
+
+    /**
+     * Flies the assembled run on a thread of its own, the run's loop thread, and waits for it: a plug-in callback
+     * that the watchdog stopped but that never returns would hold that thread for good, so it is then abandoned.
+     */
+    static RunResult fly(RunAssembly run, String name) throws RunAbandoned {
+        FutureTask<RunResult> flight = new FutureTask<>(run.experiment()::run);
+        Thread loop = new Thread(flight, "run-" + name);
+        loop.setDaemon(true); // an abandoned one must not keep the JVM alive
+        loop.start();
+        while (true) {
+            try {
+                return flight.get(WAIT_MS, TimeUnit.MILLISECONDS);
+            } catch (TimeoutException e) {
+                if (run.watchdog().stuck()) {
+                    throw new RunAbandoned(run.watchdog().verdict() + ", and did not return when interrupted: the "
+                            + "run was abandoned, its vehicles stopped, no results written");
+                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new RunAbandoned("interrupted while the run flew");
+            } catch (ExecutionException e) {
+                if (e.getCause() instanceof RuntimeException re) {
+                    throw re;
+                }
+                if (e.getCause() instanceof Error err) {
+                    throw err;
+                }
+                throw new IllegalStateException(e.getCause());
+            }
         }
     }
 

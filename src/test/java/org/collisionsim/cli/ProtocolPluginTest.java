@@ -16,14 +16,15 @@ import org.junit.jupiter.api.parallel.ResourceLock;
 
 /**
  * A researcher's plug-in in its own jar, built here from source: listed by {@code protocols}, configured from its
- * own file, flown with {@code --protocol-jar}; its figures in summary.json; one that throws or blocks on a drone
- * is reported for that drone and the run goes on.
+ * own file, flown with {@code --protocol-jar}; its figures in summary.json; one that throws on a drone is reported
+ * for that drone and the run goes on; one that blocks voids the run, naming it.
  */
 class ProtocolPluginTest {
 
     /**
      * Every drone says hello on the radio every period and counts what it hears; on drone {@code fault.drone}
-     * it throws or blocks ({@code fault = throw|block}) at the first hello after the test started. It also tells
+     * it throws, sleeps (interruptibly) or blocks for good ({@code fault = throw|sleep|block}) at the first hello
+     * after the test started. It also tells
      * whether it can load an engine class.
      */
     private static final String SOURCE = """
@@ -43,7 +44,7 @@ class ProtocolPluginTest {
                         Parameter.number("hello.periodMs", Parameter.Type.MILLIS, "ms", "500", 50, 60000,
                                 "Time between two hellos"),
                         new Parameter("fault", "fault", Parameter.Type.TEXT, "", "none", 0, 0,
-                                "none, throw or block"),
+                                "none, throw, sleep or block"),
                         Parameter.number("fault.drone", Parameter.Type.INTEGER, "", "1", 1, 255,
                                 "The drone it goes wrong on"));
 
@@ -78,6 +79,9 @@ class ProtocolPluginTest {
                                     while (true) {
                                         try { Thread.sleep(60_000); } catch (InterruptedException e) { }
                                     }
+                                }
+                                if (v.text("fault").equals("sleep")) {
+                                    try { Thread.sleep(60_000); } catch (InterruptedException e) { return; }
                                 }
                             }
                             if (drone.radio().send(ByteBuffer.wrap(new byte[] {(byte) drone.droneId()}))) {
@@ -201,10 +205,34 @@ class ProtocolPluginTest {
         assertFaultOnDroneOne(fly("fault = throw\n"), "threw java.lang.IllegalStateException: boom in timer");
     }
 
+    /** Caught by the watchdog and interrupted, it returns: the run fails loudly, naming it, its results written. */
     @Test
     @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
-    void aPluginThatBlocksIsReportedForItsDroneAndTheRunGoesOn() throws Exception {
-        assertFaultOnDroneOne(fly("fault = block\n"), "blocked in timer for more than");
+    void aPluginThatSleepsInACallbackVoidsTheRunNamingIt() throws Exception {
+        Path out = temp.resolve("out");
+        Cli.Result r = Cli.execute("run", Cli.THESIS.resolve("1-perpendicular").toString(), "--protocol", "hello",
+                "--protocol-jar", jar.toString(), "--protocol-config", config("fault = sleep\n").toString(),
+                "--out", out.toString());
+        assertThat(r.exit()).as(r.err()).isEqualTo(4);
+        JsonNode summary = new ObjectMapper().readTree(out.resolve("summary.json").toFile());
+        assertThat(summary.get("outcome").asText()).isEqualTo("aborted");
+        assertThat(summary.get("abortReason").asText()).startsWith("protocol hello on drone 1, in timer waited")
+                .endsWith("the run is void");
+        assertThat(summary.get("drones")).allSatisfy(d -> assertThat(d.get("landed").asBoolean()).isTrue());
+    }
+
+    /** One that ignores the interrupt never returns: the run is abandoned in one line, nothing half-written. */
+    @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
+    void aPluginThatBlocksForGoodIsAbandonedNamingIt() throws Exception {
+        Path out = temp.resolve("out");
+        Cli.Result r = Cli.execute("run", Cli.THESIS.resolve("1-perpendicular").toString(), "--protocol", "hello",
+                "--protocol-jar", jar.toString(), "--protocol-config", config("fault = block\n").toString(),
+                "--out", out.toString());
+        assertThat(r.exit()).as(r.err()).isEqualTo(4);
+        assertThat(r.errLines()).singleElement().asString().startsWith(
+                "collisionsim: protocol hello on drone 1, in timer waited").contains("the run was abandoned");
+        assertThat(out.resolve("summary.json")).doesNotExist();
     }
 
     private static void assertFaultOnDroneOne(JsonNode summary, String why) {
