@@ -85,7 +85,8 @@ class WatchedRunsTest {
                 w.start();
                 return w;
             });
-            GuiHarness.await(scenario + " at " + speedup + "×", Duration.ofMinutes(4), () -> result.get() != null);
+            GuiHarness.await(scenario + " at " + speedup + "×", Duration.ofMinutes(4), () -> result.get() != null
+                    && GuiActionRunner.execute(() -> window.resultsDialog() != null)); // the run's end handled too
             GuiActionRunner.execute(window::dispose);
             return result.get();
         }
