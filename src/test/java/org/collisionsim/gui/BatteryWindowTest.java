@@ -48,7 +48,7 @@ class BatteryWindowTest {
         try (GuiHarness h = new GuiHarness(temp)) {
             Robot robot = h.robot();
             BatteryWindow.launch(h.context, temp.resolve("no-such-folder"));
-            FrameFixture w = WindowFinder.findFrame("battery").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
             GuiHarness.awaitText(w.label("battery.message"), temp.resolve("no-such-folder") + ": not a folder of scenarios");
             w.button("battery.start").requireDisabled();
             w.textBox("battery.runs").deleteText().enterText("0");
@@ -178,9 +178,9 @@ class BatteryWindowTest {
         try (GuiHarness h = new GuiHarness(temp)) {
             Robot robot = h.robot();
             new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             GuiHarness.closeWith(config, "battery");
-            FrameFixture w = WindowFinder.findFrame("battery").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
             w.label("battery.vehicles").requireText("built-in emulator");
             w.textBox("battery.folder").deleteText().enterText("missions/thesis/2-head-on/speeds.txt");
             GuiHarness.awaitText(w.label("battery.message"), "missions/thesis/2-head-on/speeds.txt: not a folder of scenarios");
@@ -210,7 +210,7 @@ class BatteryWindowTest {
         h.prefs.put("battery.runs", "1");
         Robot robot = h.robot();
         BatteryWindow.launch(h.context, scenarios);
-        FrameFixture w = WindowFinder.findFrame("battery").withTimeout(20, TimeUnit.SECONDS).using(robot);
+        FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
         w.button("battery.start").requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS)).click();
         return w;
     }

@@ -87,7 +87,7 @@ class ConfigDialogTest {
             h.prefs.put("tileUrl", "");
             new Desktop(h.context).launch(Path.of(THREE));
 
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.button("ok").requireEnabled(DIALOG);
             config.comboBox("drones").requireSelection("3");
             assertThat(config.comboBox("drones").contents()).containsExactly("1", "2", "3");
@@ -122,7 +122,7 @@ class ConfigDialogTest {
             Path file = Files.writeString(temp.resolve("not-a-folder"), "x");
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(),
                     new SettingsCheck(Map.of()));
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.button("ok").requireEnabled(DIALOG);
             config.textBox("vmFolder").requireDisabled();
 
@@ -171,7 +171,7 @@ class ConfigDialogTest {
             Files.move(jar, protocols.resolve("quiet.jar"));
             SettingsCheck checker = new SettingsCheck(Map.of(), protocols);
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(), checker);
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.button("ok").requireEnabled(DIALOG);
             // what `collisionsim protocols` lists, the jar's included; "none" is the protocol switched off
             awaitContents(config.comboBox("protocolName").target(), "dtn", "mbcap", "quiet", "thesis");
@@ -187,7 +187,7 @@ class ConfigDialogTest {
 
             AtomicReference<Optional<ProtocolDialog.Result>> values = new AtomicReference<>();
             SwingUtilities.invokeLater(() -> values.set(new ProtocolDialog(null, quiet, checker).ask()));
-            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             protocol.button("protocol.ok").requireEnabled(DIALOG);
             protocol.textBox("protocol.quiet.holdMs").requireText("1500");

@@ -47,7 +47,7 @@ class DesktopRunTest {
             Robot robot = h.robot();
             new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
 
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.textBox("speedup").deleteText().enterText("fast");
             config.button("ok").requireDisabled();
             GuiHarness.awaitText(config.label("message"), "--speedup: not a number: 'fast'");
@@ -59,7 +59,7 @@ class DesktopRunTest {
             config.comboBox("drones").requireSelection("2");
             GuiHarness.closeWith(config, "ok");
 
-            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             protocol.textBox("protocol.beacon.periodMs").deleteText().enterText("0");
             protocol.button("protocol.ok").requireDisabled();
@@ -69,7 +69,7 @@ class DesktopRunTest {
             protocol.textBox("protocol.beacon.periodMs").requireText("200");
             GuiHarness.closeWith(protocol, "protocol.ok");
 
-            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(robot);
             main.button("startTest").requireDisabled();
             main.button("exit").requireDisabled(); // the vehicles are booting
             main.button("takeOff").requireEnabled(PHASE);
@@ -80,7 +80,7 @@ class DesktopRunTest {
             main.button("startTest").click();
             assertThat(main.textBox("log").text()).contains("phase: test in progress");
 
-            DialogFixture progress = WindowFinder.findDialog("progress").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture progress = WindowFinder.findDialog("progress").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             assertThat(progress.table("progress.table").rowCount()).isEqualTo(2);
 
@@ -125,7 +125,7 @@ class DesktopRunTest {
         h.prefs.putBoolean("automatic", true);
         h.prefs.put("tileUrl", "");
         new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
-        DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+        DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
         config.textBox("speedup").deleteText().enterText("15");
         if (protocolOn) {
             config.checkBox("protocolOn").check();
@@ -134,7 +134,7 @@ class DesktopRunTest {
         }
         GuiHarness.closeWith(config, "ok");
         if (protocolOn) {
-            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             GuiHarness.closeWith(protocol, "protocol.ok");
         }
@@ -151,7 +151,7 @@ class DesktopRunTest {
         RunResult virtual;
         try (GuiHarness h = new GuiHarness(temp)) {
             launchAutomatic(h, true);
-            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(h.robot());
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(h.robot());
             MainWindow window = (MainWindow) main.target();
             AtomicReference<RunResult> watched = new AtomicReference<>();
             GuiActionRunner.execute(() -> window.whenFinished(watched::set));
@@ -204,7 +204,7 @@ class DesktopRunTest {
             Robot robot = h.robot();
             launchAutomatic(h, true);
 
-            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(robot);
             MainWindow window = (MainWindow) main.target();
             AtomicReference<RunResult> result = new AtomicReference<>();
             GuiActionRunner.execute(() -> window.whenFinished(result::set));

@@ -80,8 +80,9 @@ final class GuiHarness implements AutoCloseable {
      */
     static void closeWith(DialogFixture dialog, String button) throws InterruptedException {
         JButtonFixture b = dialog.button(button);
-        b.requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS));
-        long deadline = System.nanoTime() + Duration.ofSeconds(30).toNanos();
+        // generous: beside two CPU hogs the JVM gets a third of a core, and the dialog's check takes its time
+        b.requireEnabled(Timeout.timeout(60, TimeUnit.SECONDS));
+        long deadline = System.nanoTime() + Duration.ofSeconds(90).toNanos();
         while (GuiActionRunner.execute(() -> dialog.target().isShowing())) {
             if (System.nanoTime() > deadline) {
                 throw new AssertionError("dialog '" + dialog.target().getName() + "' stayed open after " + button

@@ -61,7 +61,7 @@ class ReplayTest {
             h.prefs.put("tileUrl", "");
             new Desktop(h.context).replay(results);
 
-            FrameFixture frame = WindowFinder.findFrame("replay").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture frame = WindowFinder.findFrame("replay").withTimeout(60, TimeUnit.SECONDS).using(robot);
             ReplayWindow replay = (ReplayWindow) frame.target();
             assertThat(frame.label("replay.headline").text()).contains("2-head-on", "collision", "protocol none",
                     "2 drones", "1 collision(s)", "colours: flight modes");
@@ -125,7 +125,7 @@ class ReplayTest {
             // from the configuration dialog: the line under the form
             Robot robot = h.robot();
             new Desktop(h.context).launch(null);
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.button("replay").click();
             JFileChooserFixture chooser = config.fileChooser(Timeout.timeout(10, TimeUnit.SECONDS));
             chooser.selectFile(empty.toFile());
@@ -149,7 +149,7 @@ class ReplayTest {
                     "timeS,drone,state%n%.3f,1,NORMAL%n%.3f,2,NORMAL%n%.3f,1,STAND_STILL%n", firstAuto(),
                     firstAuto(), collisionAt - 10));
             new Desktop(h.context).replay(saved);
-            FrameFixture frame = WindowFinder.findFrame("replay").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture frame = WindowFinder.findFrame("replay").withTimeout(60, TimeUnit.SECONDS).using(robot);
             ReplayWindow replay = (ReplayWindow) frame.target();
             assertThat(frame.label("replay.headline").text()).contains("colours: protocol states");
             GuiActionRunner.execute(() -> replay.seek(collisionAt - 15));
