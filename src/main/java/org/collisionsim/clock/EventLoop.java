@@ -25,7 +25,8 @@ import java.util.function.Consumer;
  * drops ({@link #pacing()}) and the loop catches up as soon as it can; nothing is skipped and simulated time never
  * jumps ahead of the events. Sockets ({@link IoSource}) are polled inside the loop while it waits for the next
  * deadline, and before any overdue event, so that a frame that arrived before an event's wall deadline is always
- * handled before that event runs: a reply waiting in a socket is never judged late because the host was slow.
+ * handled before that event runs: a reply waiting in a socket is never judged late because the host was slow; a loop
+ * that catches up keeps reading them every few milliseconds.
  */
 public final class EventLoop implements SimClock, SimScheduler {
 
@@ -36,6 +37,12 @@ public final class EventLoop implements SimClock, SimScheduler {
      * run between events a millisecond apart, and cost more than the events themselves when they do.
      */
     private static final long IDLE_QUANTUM_NANOS = 10_000_000L;
+
+    /**
+     * While it catches up, a loop behind its deadlines still reads its sockets this often (wall time): a catch-up
+     * of many simulated seconds must not leave the vehicles' frames unread, as if they had gone silent.
+     */
+    private static final long CATCH_UP_POLL_NANOS = 5_000_000L;
 
     /** Sockets read on the loop's thread; whatever they dispatch runs there too. */
     public interface IoSource {
@@ -62,7 +69,7 @@ public final class EventLoop implements SimClock, SimScheduler {
     private final PriorityQueue<Event> queue = new PriorityQueue<>();
     /** Simulated seconds per wall second; 0 on virtual time. */
     private final double speedup;
-    private final long wallEpochNanos;
+    private long wallEpochNanos;
     private final List<IoSource> io = new ArrayList<>();
     private Consumer<String> failures = line -> {
         throw new IllegalStateException(line);
@@ -137,6 +144,18 @@ public final class EventLoop implements SimClock, SimScheduler {
         }
         double wallS = (System.nanoTime() - wallEpochNanos) / 1e9;
         return new Pacing(speedup, wallS > 0 ? nowNanos / 1e9 / wallS : speedup, maxLagWallNanos / 1e9);
+    }
+
+    /**
+     * The driver held the loop on purpose (starting vehicle processes, which can take a minute for a hundred SITLs):
+     * the wall time that took is no lateness, so the pace starts again from now instead of catching up on it.
+     */
+    public synchronized void resync() {
+        if (isPaced()) {
+            wallEpochNanos = System.nanoTime() - (long) (nowNanos / speedup);
+            polledWallNanos = wallEpochNanos;
+            maxLagWallNanos = 0;
+        }
     }
 
     @Override
@@ -237,8 +256,8 @@ public final class EventLoop implements SimClock, SimScheduler {
             long left = deadline - wall;
             if (left <= 0) {
                 maxLagWallNanos = Math.max(maxLagWallNanos, -left);
-                if (polledWallNanos - deadline < 0) {
-                    poll(0); // handled before the overdue event: it arrived in time
+                if (!io.isEmpty() && (polledWallNanos - deadline < 0 || wall - polledWallNanos > CATCH_UP_POLL_NANOS)) {
+                    poll(0); // what arrived by the deadline is handled before the event; and catching up reads on
                 }
                 return true;
             }

@@ -139,6 +139,7 @@ public final class Experiment {
             }
             enter(Phase.STARTING);
             startVehicles();
+            loop.resync(); // their processes took wall time to start, which the run's clock did not fly
             awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.telemetry().online() && r.drone.state().gpsReady());
             startAvoidance();
             event("every drone has a GPS fix; setting up missions");
