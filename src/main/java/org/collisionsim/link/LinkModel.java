@@ -6,7 +6,7 @@ import java.util.random.RandomGenerator;
  * The wireless link between two drones (SPEC §7), applied by the Broker per sender → receiver. Randomness
  * comes from the caller's generator, so a run with a fixed seed repeats.
  */
-public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a {
+public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a, SharedChannel {
 
     /** Whether one beacon sent over {@code distanceM} metres arrives. */
     boolean delivered(double distanceM, RandomGenerator rng);
