@@ -2,13 +2,15 @@ package org.collisionsim.link.csma;
 
 /**
  * 802.11a (OFDM, 20 MHz) timing: how long a frame occupies the channel, and the DCF's waits (IEEE 802.11-2016
- * §17.4: slot 9 µs, SIFS 16 µs, DIFS = SIFS + 2 slots, CWmin 15).
+ * §17.4: slot 9 µs, SIFS 16 µs, DIFS = SIFS + 2 slots, CWmin 15, CCA time 4 µs).
  */
 public final class Airtime {
 
     public static final long SLOT_NS = 9_000;
     public static final long DIFS_NS = 16_000 + 2 * SLOT_NS;
     public static final int CW_MIN_SLOTS = 15;
+    /** How long a receiver takes to sense a frame that began (aCCATime, 4 µs for OFDM at 20 MHz). */
+    public static final long CCA_NS = 4_000;
     /** What the MAC adds to a payload: the data header (24), the LLC/SNAP header (8) and the FCS (4). */
     public static final int MAC_OVERHEAD_BYTES = 24 + 8 + 4;
 

@@ -68,7 +68,7 @@ public final class CarrierSense implements Channel {
         Station s = stations[node];
         boolean first = s.queue.isEmpty() && !s.transmitting;
         s.queue.add(new Frame(frameId, sizeBytes));
-        if (first && s.busy == 0 && nowNanos - s.idleSinceNanos >= Airtime.DIFS_NS
+        if (first && sensesIdle(s) && nowNanos - s.idleSinceNanos >= Airtime.DIFS_NS
                 && remainingSlots(s, nowNanos) == 0) {
             start(s, nowNanos);
             return;
@@ -182,11 +182,17 @@ public final class CarrierSense implements Channel {
         }
     }
 
+    /** A frame that began less than a CCA time ago is not sensed yet: two nodes starting at once collide. */
+    private boolean sensesIdle(Station s) {
+        return s.busy == 0 || nowNanos - s.busySinceNanos < Airtime.CCA_NS;
+    }
+
     /** One more frame on the air around {@code s}: its backoff freezes, a start planned later is off. */
     private void busy(Station s, long atNanos) {
         if (s.busy++ > 0) {
             return;
         }
+        s.busySinceNanos = atNanos;
         if (s.backoffSlots > 0) {
             s.backoffSlots = remainingSlots(s, atNanos);
         }
@@ -251,6 +257,7 @@ public final class CarrierSense implements Channel {
         /** Frames on the air that it senses, its own included. */
         int busy;
         long idleSinceNanos = Long.MIN_VALUE / 2;
+        long busySinceNanos;
         /** Slots left to count down once idle for DIFS; −1 when no backoff is pending. */
         int backoffSlots = -1;
         Event plan;
