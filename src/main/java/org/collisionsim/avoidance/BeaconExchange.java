@@ -111,6 +111,28 @@ public final class BeaconExchange {
         foreign++;
     }
 
+    /**
+     * Counts a frame handed to a {@link org.collisionsim.link.SharedChannel} instead of judged here: each of its
+     * {@code others} receivers counts as lost until the channel {@link #deliver}s it there.
+     */
+    public synchronized void carried(int others) {
+        beacons++;
+        decisions += others;
+        lostByModel += others;
+    }
+
+    /** A datagram a shared channel delivered to {@code receiverId}, to its inbox. */
+    public synchronized void deliver(int receiverId, Datagram datagram) {
+        enqueue(node((short) receiverId), datagram);
+        delivered++;
+        lostByModel--;
+    }
+
+    /** A seed for a medium model's own draws, from this exchange's generator: the run's seed fixes it. */
+    public synchronized long drawSeed() {
+        return rng.nextLong();
+    }
+
     /** Every datagram that reached {@code receiverId} since the previous call, oldest first. */
     public synchronized List<Datagram> take(int receiverId) {
         Node r = byId.get(receiverId);
@@ -137,15 +159,19 @@ public final class BeaconExchange {
             double dy = r.y - sender.y;
             double dz = r.z - sender.z;
             if (link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng)) {
-                if (r.inbox.size() == INBOX_LIMIT) {
-                    r.inbox.removeFirst();
-                    overflowed++;
-                }
-                r.inbox.addLast(datagram);
+                enqueue(r, datagram);
                 arrived++;
             }
         }
         return arrived;
+    }
+
+    private void enqueue(Node r, Datagram datagram) {
+        if (r.inbox.size() == INBOX_LIMIT) {
+            r.inbox.removeFirst();
+            overflowed++;
+        }
+        r.inbox.addLast(datagram);
     }
 
     private Node node(short droneId) {

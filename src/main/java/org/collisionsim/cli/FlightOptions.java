@@ -57,8 +57,10 @@ final class FlightOptions {
             description = "The arducopter SITL binary (default: $ARDUCOPTER_BIN).")
     String sitlBin;
 
-    @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a", defaultValue = "80211a",
-            description = "Wireless link model between drones (default ${DEFAULT-VALUE}).")
+    @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a|csma[:logdistance]|ns3[:FILE]",
+            defaultValue = "80211a",
+            description = "Wireless link model between drones (default ${DEFAULT-VALUE}); csma and ns3 model the "
+                    + "shared channel (contention, collisions) on virtual time, docs/link.md.")
     String link;
 
     @Option(names = "--protocol-config", paramLabel = "FILE",
@@ -217,7 +219,7 @@ final class FlightOptions {
     }
 
     LinkModel linkModel() throws InputException {
-        return LinkModels.parse(link);
+        return LinkModels.parse(link, clock() == ClockMode.VIRTUAL);
     }
 
     void checkBackend() throws InputException {

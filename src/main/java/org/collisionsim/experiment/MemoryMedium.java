@@ -8,25 +8,35 @@ import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.avoidance.RadioFrame;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.UtmPoint;
+import org.collisionsim.link.ChannelCounters;
 import org.collisionsim.link.LinkModel;
+import org.collisionsim.link.SharedChannel;
 import org.collisionsim.protocol.Datagram;
 
 /**
  * The radio medium on virtual time: each datagram is framed as for the Broker, judged by the same link model
- * ({@link BeaconExchange}) the moment it is sent, and waits in the receivers' inboxes; no socket, no thread.
+ * ({@link BeaconExchange}) the moment it is sent, and waits in the receivers' inboxes; no socket, no thread. With a
+ * {@link SharedChannel} link the datagrams go over that channel instead ({@link ChannelCarrier}) and reach the
+ * inboxes when the channel delivers them.
  */
 final class MemoryMedium implements RadioMedium {
 
     private final BeaconExchange exchange;
     private final SimClock clock;
+    /** Null for a per-beacon link model. */
+    private final ChannelCarrier carrier;
 
     MemoryMedium(BeaconExchange exchange, SimClock clock) {
         this.exchange = exchange;
         this.clock = clock;
+        this.carrier = exchange.link() instanceof SharedChannel c ? new ChannelCarrier(c, exchange) : null;
     }
 
     @Override
     public DroneRadio open(int droneId, Supplier<UtmPoint> position) {
+        if (carrier != null) {
+            carrier.join(droneId, position);
+        }
         return new MemoryRadio((short) droneId, position);
     }
 
@@ -38,6 +48,11 @@ final class MemoryMedium implements RadioMedium {
     @Override
     public BeaconExchange.Stats stats() {
         return exchange.stats();
+    }
+
+    @Override
+    public List<ChannelCounters> channelCounters() {
+        return carrier == null ? List.of() : carrier.counters();
     }
 
     private final class MemoryRadio implements DroneRadio {
@@ -58,12 +73,16 @@ final class MemoryMedium implements RadioMedium {
             if (closed) {
                 return false;
             }
-            RadioFrame.encode(droneId, position.get(), payload, frame);
-            Optional<RadioFrame> onAir = RadioFrame.decode(frame);
-            if (onAir.isPresent()) {
-                exchange.receive(onAir.get(), clock.nanos());
+            if (carrier != null) {
+                carrier.send(droneId, payload, clock.nanos());
             } else {
-                exchange.countMalformed();
+                RadioFrame.encode(droneId, position.get(), payload, frame);
+                Optional<RadioFrame> onAir = RadioFrame.decode(frame);
+                if (onAir.isPresent()) {
+                    exchange.receive(onAir.get(), clock.nanos());
+                } else {
+                    exchange.countMalformed();
+                }
             }
             sent++;
             return true;
@@ -71,6 +90,9 @@ final class MemoryMedium implements RadioMedium {
 
         @Override
         public List<Datagram> receive() {
+            if (carrier != null) {
+                carrier.catchUp(clock.nanos());
+            }
             return exchange.take(droneId);
         }
 
@@ -81,6 +103,9 @@ final class MemoryMedium implements RadioMedium {
 
         @Override
         public synchronized void close() {
+            if (!closed && carrier != null) {
+                carrier.leave();
+            }
             closed = true;
         }
     }

@@ -188,7 +188,8 @@ public final class PluginAvoidance implements Avoidance {
         synchronized (this) {
             sent = drones.stream().mapToLong(PluginDrone::radioSent).sum();
         }
-        return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign());
+        return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign(),
+                medium.channelCounters());
     }
 
     /** The test is over: every drone's last callback, then its timers and radio stop. */

@@ -152,7 +152,7 @@ public final class SettingsCheck {
         long seed = whole("--seed", s.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
         int refreshMs = (int) whole("refresh period (ms)", s.refreshMs(), 10, 10_000);
         int minRedrawPx = (int) whole("minimum redraw (px)", s.minRedrawPx(), 0, 1000);
-        LinkModel link = LinkModels.parse(s.linkOption());
+        LinkModel link = LinkModels.parse(s.linkOption(), false); // the desktop watches: the scaled clock
         Path sitl = SitlBackend.NAME.equals(s.backend()) ? SitlBinary.resolve(s.sitlBinary(), env) : null;
         VehicleOptions vehicles = vehicles(s);
         Scenario all = scenario(s, minAltitudeM);

@@ -19,6 +19,19 @@ public final class LinkModels {
     private LinkModels() {
     }
 
+    /**
+     * As {@link #parse(String)}, refusing a {@link SharedChannel} off virtual time: the scaled clock's Broker
+     * judges each beacon alone, and only the in-memory medium of virtual time drives a channel.
+     */
+    public static LinkModel parse(String spec, boolean virtualTime) throws InputException {
+        LinkModel link = parse(spec);
+        if (link instanceof SharedChannel && !virtualTime) {
+            throw new InputException("--link " + link.spec() + ": a shared channel runs on virtual time only "
+                    + "(the emulator's default clock), not with --clock scaled or --speedup");
+        }
+        return link;
+    }
+
     public static LinkModel parse(String spec) throws InputException {
         String s = spec == null ? "" : spec.trim();
         if (s.equalsIgnoreCase("unrestricted")) {

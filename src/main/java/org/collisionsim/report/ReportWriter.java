@@ -12,6 +12,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
+import org.collisionsim.link.ChannelCounters;
 import java.util.Locale;
 import java.util.Map;
 import org.collisionsim.geo.GeoPoint;
@@ -169,6 +170,16 @@ public final class ReportWriter {
         beacons.put("lostByModel", r.beacons().lostByModel());
         beacons.put("malformed", r.beacons().malformed());
         beacons.put("foreign", r.beacons().foreign());
+        if (!r.beacons().channel().isEmpty()) {
+            beacons.put("lostByCollision", r.beacons().lostByCollision());
+            beacons.put("deferred", r.beacons().deferred());
+            ArrayNode perDrone = beacons.putArray("channel");
+            for (ChannelCounters c : r.beacons().channel()) {
+                perDrone.addObject().put("drone", c.node()).put("sent", c.sent()).put("received", c.received())
+                        .put("lostByPropagation", c.lostByPropagation()).put("lostByCollision", c.lostByCollision())
+                        .put("deferred", c.deferred());
+            }
+        }
         ObjectNode cfg = root.putObject("configuration");
         for (Map.Entry<String, String> e : r.configuration().entrySet()) {
             cfg.put(e.getKey(), e.getValue());
@@ -204,7 +215,18 @@ public final class ReportWriter {
                 r.hasNonNull("abortReason") ? r.get("abortReason").asText() : null, r.path("testDurationS").asDouble(),
                 drones, collisions, minSep.isNumber() ? minSep.asDouble() : Double.NaN,
                 new BeaconStats(b.path("sent").asLong(), b.path("delivered").asLong(), b.path("lostByModel").asLong(),
-                        b.path("malformed").asLong(), b.path("foreign").asLong()), configuration);
+                        b.path("malformed").asLong(), b.path("foreign").asLong(), channel(b.path("channel"))),
+                configuration);
+    }
+
+    private static List<ChannelCounters> channel(JsonNode perDrone) {
+        List<ChannelCounters> out = new ArrayList<>();
+        for (JsonNode c : perDrone) {
+            out.add(new ChannelCounters(c.path("drone").asInt(), c.path("sent").asLong(), c.path("received").asLong(),
+                    c.path("lostByPropagation").asLong(), c.path("lostByCollision").asLong(),
+                    c.path("deferred").asLong()));
+        }
+        return out;
     }
 
     private static double round(double v) {

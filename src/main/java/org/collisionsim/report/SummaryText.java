@@ -1,6 +1,7 @@
 package org.collisionsim.report;
 
 import java.util.Locale;
+import org.collisionsim.link.ChannelCounters;
 import java.util.Map;
 
 /** summary.txt: what the thesis' results dialog shows, then the configuration used. */
@@ -51,6 +52,15 @@ public final class SummaryText {
             sb.append(String.format(Locale.ROOT, "Beacons: %d sent, %d delivered, %d lost by the link model, "
                     + "%d malformed, %d foreign%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed(),
                     b.foreign()));
+        }
+        if (!b.channel().isEmpty()) {
+            sb.append(String.format(Locale.ROOT, "Channel: %d receptions lost by collision, %d frames deferred%n",
+                    b.lostByCollision(), b.deferred()));
+            for (ChannelCounters c : b.channel()) {
+                sb.append(String.format(Locale.ROOT, "    drone %d: %d sent, %d received, %d lost by propagation, "
+                        + "%d by collision, %d deferred%n", c.node(), c.sent(), c.received(), c.lostByPropagation(),
+                        c.lostByCollision(), c.deferred()));
+            }
         }
         sb.append("\nConfiguration\n");
         r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));

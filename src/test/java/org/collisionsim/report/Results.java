@@ -31,7 +31,7 @@ final class Results {
         config.put("protocol", protocol);
         double duration = drones.stream().mapToDouble(DroneResult::flightTimeS).max().orElse(0);
         return new RunResult("1-perpendicular", "emulated", protocol, 30, 7, outcome, abortReason, duration, drones,
-                collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2) : BeaconStats.NONE,
+                collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, List.of()) : BeaconStats.NONE,
                 config);
     }
 }
