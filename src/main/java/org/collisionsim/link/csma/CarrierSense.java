@@ -68,15 +68,16 @@ public final class CarrierSense implements Channel {
         Station s = stations[node];
         boolean first = s.queue.isEmpty() && !s.transmitting;
         s.queue.add(new Frame(frameId, sizeBytes));
-        if (first && sensesIdle(s) && nowNanos - s.idleSinceNanos >= Airtime.DIFS_NS
-                && remainingSlots(s, nowNanos) == 0) {
+        // a busy channel froze the backoff at what was left; an idle one is still counting it down
+        int left = s.busy == 0 ? remainingSlots(s, nowNanos) : Math.max(0, s.backoffSlots);
+        if (first && sensesIdle(s) && nowNanos - s.idleSinceNanos >= Airtime.DIFS_NS && left == 0) {
             start(s, nowNanos);
             return;
         }
         s.deferred++;
         if (first) {
-            if (s.backoffSlots < 0) {
-                s.backoffSlots = drawBackoff();
+            if (left == 0) {
+                s.backoffSlots = drawBackoff(); // none pending: a frame that must wait always backs off
             }
             plan(s);
         }

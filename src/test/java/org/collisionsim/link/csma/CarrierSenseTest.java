@@ -90,6 +90,26 @@ class CarrierSenseTest {
     }
 
     @Test
+    void framesWaitingBehindAnotherDrawTheirOwnBackoffEveryRound() {
+        CarrierSense ch = channel(3);
+        ch.place(0, 0, 0, 10);
+        ch.place(1, 30, 0, 10);
+        ch.place(2, 15, 20, 10);
+        int rounds = 40;
+        for (int i = 1; i <= rounds; i++) {
+            ch.advance(i * 200 * MS);
+            ch.transmit(0, 3 * i, BEACON_BYTES);
+            ch.advance(i * 200 * MS + 100_000);
+            ch.transmit(1, 3 * i + 1, BEACON_BYTES);
+            ch.transmit(2, 3 * i + 2, BEACON_BYTES);
+        }
+        ch.advance((rounds + 1) * 200 * MS);
+        // 1 and 2 collide only when they draw the same slot (1 in 16), not every round once their first backoff ran out
+        assertThat(ch.counters().get(0).lostByCollision()).isLessThan(2 * rounds / 8);
+        assertThat(ch.counters().get(1).deferred()).isEqualTo(rounds);
+    }
+
+    @Test
     void hiddenTerminalsCollideAtTheNodeBetweenThem() {
         // 0 and 2 are 200 m apart, beyond the 111 m range: neither defers to the other; 1 is between them
         CarrierSense ch = channel(3);
