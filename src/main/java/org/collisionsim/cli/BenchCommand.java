@@ -16,6 +16,8 @@ import org.collisionsim.experiment.Outcome;
 import org.collisionsim.experiment.Phase;
 import org.collisionsim.experiment.ProcessSample;
 import org.collisionsim.experiment.Runner;
+import org.collisionsim.link.LinkBench;
+import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.report.RunResult;
@@ -32,8 +34,10 @@ import picocli.CommandLine.Spec;
 /** {@code collisionsim bench flight|broker}: load tests, described in docs/performance.md. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'broker' "
-                + "loads the beacon broker with N drones, 'battery' times a battery. See docs/performance.md.",
-        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class, BenchCommand.Battery.class})
+                + "loads the beacon broker with N drones, 'battery' times a battery (docs/performance.md); 'link' "
+                + "measures a link model's delivery against distance and under contention (docs/link.md).",
+        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class, BenchCommand.Battery.class,
+                BenchCommand.Link.class})
 final class BenchCommand implements Runnable {
 
     @Spec
@@ -204,6 +208,56 @@ final class BenchCommand implements Runnable {
             line(out, "CPU", "process %.1f %%, broker thread %.1f %% of a core", r.processCpuPercent(),
                     r.brokerCpuPercent());
             out.flush();
+            return 0;
+        }
+    }
+
+    @Command(name = "link", mixinStandardHelpOptions = true,
+            description = "A link model's figures (docs/link.md): delivery of 1500-byte frames at 50 per second "
+                    + "between two drones 10 to 600 m apart, then hovering drones within 100 m beaconing 628 bytes "
+                    + "at 5 Hz: delivery, losses by collision, deferrals, airtime load, latency, wall time.")
+    static final class Link implements Callable<Integer> {
+
+        private static final double[] DISTANCES_M = {10, 50, 100, 150, 200, 300, 400, 500, 600};
+
+        @Spec
+        CommandSpec spec;
+
+        @Option(names = "--link", paramLabel = "SPEC", defaultValue = "80211a",
+                description = "Link model, as for run (default ${DEFAULT-VALUE}).")
+        String link;
+
+        @Option(names = "--drones", paramLabel = "N,N...", split = ",", defaultValue = "2,10,50,100",
+                description = "Fleet sizes of the contention figure (default ${DEFAULT-VALUE}).")
+        int[] drones;
+
+        @Option(names = "--seconds", paramLabel = "S", defaultValue = "10",
+                description = "Simulated seconds of each contention run (default ${DEFAULT-VALUE}).")
+        double seconds;
+
+        @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default 1).")
+        long seed;
+
+        @Override
+        public Integer call() throws Exception {
+            PrintWriter out = spec.commandLine().getOut();
+            LinkModel model = LinkModels.parse(link);
+            double simS = OptionRanges.positive("--seconds", seconds, OptionRanges.MAX_DURATION_S);
+            out.printf(Locale.ROOT, "bench link: %s, seed %d%n%10s %10s%n", model.spec(), seed, "distance", "delivered");
+            for (LinkBench.DistancePoint p : LinkBench.distance(model, DISTANCES_M, 200, 1500, seed)) {
+                out.printf(Locale.ROOT, "%8.0f m %9.1f %%%n", p.distanceM(), 100 * p.ratio());
+            }
+            out.printf(Locale.ROOT, "%7s %9s %10s %10s %9s %8s %11s %7s%n", "drones", "sent", "delivered",
+                    "collided", "deferred", "airtime", "latency", "wall");
+            for (int n : drones) {
+                long t0 = System.nanoTime();
+                LinkBench.ContentionPoint c = LinkBench.contention(model,
+                        OptionRanges.count("--drones", n, 2, Short.MAX_VALUE), 100, simS, seed);
+                out.printf(Locale.ROOT, "%7d %9d %9.1f%% %10d %9d %7.1f%% %8.3f ms %6.2fs%n", c.drones(), c.sent(),
+                        100 * c.ratio(), c.lostByCollision(), c.deferred(), 100 * c.airtimeLoad(),
+                        c.meanLatencyMs(), (System.nanoTime() - t0) / 1e9);
+                out.flush();
+            }
             return 0;
         }
     }

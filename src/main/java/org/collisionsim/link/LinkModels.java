@@ -1,10 +1,6 @@
 package org.collisionsim.link;
 
 import java.nio.file.Path;
-import org.collisionsim.link.csma.CsmaLink;
-import org.collisionsim.link.csma.LogDistanceLoss;
-import org.collisionsim.link.csma.ThesisLoss;
-import org.collisionsim.link.ns3.Ns3Link;
 import org.collisionsim.mission.InputException;
 
 /**

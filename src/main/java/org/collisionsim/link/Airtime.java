@@ -1,4 +1,4 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
 /**
  * 802.11a (OFDM, 20 MHz) timing: how long a frame occupies the channel, and the DCF's waits (IEEE 802.11-2016

@@ -1,4 +1,4 @@
-package org.collisionsim.link.ns3;
+package org.collisionsim.link;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -8,9 +8,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.collisionsim.link.Channel;
-import org.collisionsim.link.LinkModels;
-import org.collisionsim.link.Reception;
 import org.collisionsim.mission.InputException;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;

@@ -1,4 +1,4 @@
-package org.collisionsim.link.ns3;
+package org.collisionsim.link;
 
 import java.io.IOException;
 import java.nio.file.InvalidPathException;
@@ -6,8 +6,6 @@ import java.nio.file.Path;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
-import org.collisionsim.link.Channel;
-import org.collisionsim.link.SharedChannel;
 import org.collisionsim.mission.InputException;
 
 /**

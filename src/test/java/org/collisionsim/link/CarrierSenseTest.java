@@ -1,12 +1,10 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.collisionsim.link.ChannelCounters;
-import org.collisionsim.link.Reception;
 import org.junit.jupiter.api.Test;
 
 class CarrierSenseTest {

@@ -1,4 +1,4 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
 import java.util.Arrays;
 import java.util.HashMap;

@@ -1,4 +1,4 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -7,9 +7,6 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.PriorityQueue;
 import java.util.SplittableRandom;
-import org.collisionsim.link.Channel;
-import org.collisionsim.link.ChannelCounters;
-import org.collisionsim.link.Reception;
 
 /**
  * An 802.11a channel shared by broadcasting nodes, as the DCF runs it without acknowledgements: a frame takes its

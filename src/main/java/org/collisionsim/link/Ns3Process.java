@@ -1,4 +1,4 @@
-package org.collisionsim.link.ns3;
+package org.collisionsim.link;
 
 import java.io.BufferedReader;
 import java.io.BufferedWriter;
@@ -12,9 +12,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
-import org.collisionsim.link.Channel;
-import org.collisionsim.link.ChannelCounters;
-import org.collisionsim.link.Reception;
 
 /**
  * A {@link Channel} that is an ns-3 802.11a network in another process, in lockstep: it runs only when told to

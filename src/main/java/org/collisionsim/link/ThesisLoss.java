@@ -1,7 +1,6 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
 import java.util.random.RandomGenerator;
-import org.collisionsim.link.Wifi80211a;
 
 /**
  * The thesis' field-measured 802.11a loss curve (SPEC §7) as the decoding draw, and its total-loss distance

@@ -1,4 +1,4 @@
-package org.collisionsim.link.ns3;
+package org.collisionsim.link;
 
 import java.nio.file.Path;
 import java.util.List;

@@ -1,7 +1,5 @@
-package org.collisionsim.link.csma;
+package org.collisionsim.link;
 
-import org.collisionsim.link.Channel;
-import org.collisionsim.link.SharedChannel;
 
 /**
  * {@code --link csma[:logdistance]}: the in-JVM 802.11a carrier-sense channel ({@link CarrierSense}) at the
