@@ -1,0 +1,56 @@
+package org.collisionsim.experiment;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import org.collisionsim.link.LinkModels;
+import org.collisionsim.link.Ns3Program;
+import org.collisionsim.report.RunResult;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.api.parallel.ResourceLock;
+
+/** The thesis' head-on encounter flown over a shared channel, the in-JVM carrier-sense one and ns-3. */
+@ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
+class SharedChannelFlightTest {
+
+    private static final String[] FILES = {"summary.json", "summary.txt", "drone-1.csv", "drone-2.csv",
+        "protocol-states.csv"};
+
+    @TempDir
+    Path temp;
+
+    @Test
+    void overTheCarrierSenseChannelTheDronesAvoidEachOther() throws Exception {
+        RunResult r = run("csma", "csma");
+        assertThat(r.outcome()).isEqualTo("completed");
+        assertThat(r.collisions()).isEmpty();
+        assertThat(r.beacons().delivered()).isPositive();
+        assertThat(r.beacons().channel()).hasSize(2).allSatisfy(c -> assertThat(c.received()).isPositive());
+        assertThat(temp.resolve("csma").resolve("summary.txt")).content().contains("Channel: ");
+    }
+
+    @Tag("ns3")
+    @Test
+    void overNs3TheRunRepeatsToTheByte() throws Exception {
+        Assumptions.assumeTrue(Ns3Program.installed(), "ns-3 is not installed (" + Ns3Program.PACKAGES + ")");
+        RunResult first = run("ns3", "ns3-a");
+        run("ns3", "ns3-b");
+        assertThat(first.outcome()).isEqualTo("completed");
+        assertThat(first.collisions()).isEmpty();
+        assertThat(first.beacons().channel()).hasSize(2).allSatisfy(c -> assertThat(c.received()).isPositive());
+        for (String f : FILES) {
+            assertThat(temp.resolve("ns3-b").resolve(f)).as(f).hasSameBinaryContentAs(temp.resolve("ns3-a").resolve(f));
+        }
+    }
+
+    private RunResult run(String link, String name) throws Exception {
+        RunSpec spec = Flights.spec(Flights.scenario("2-head-on"), temp, temp.resolve(name), true,
+                Experiment.CollisionPolicy.STOP);
+        return new Runner().run(new RunSpec(spec.scenario(), spec.backend(), spec.experiment(), spec.sitlBinary(),
+                spec.configDir(), spec.outDir(), spec.protocol(), spec.medium(), LinkModels.parse(link),
+                spec.collisions()), new Flights.Log());
+    }
+}
