@@ -1,6 +1,7 @@
 package org.collisionsim.link;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.offset;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -22,39 +23,28 @@ class CarrierSenseTest {
 
     @Test
     void aFrameOnAnIdleChannelArrivesAfterItsAirtime() {
-        CarrierSense ch = channel(2);
-        ch.place(0, 0, 0, 10);
-        ch.place(1, 50, 0, 10);
-        ch.advance(MS);
-        ch.transmit(0, 7, 100);
+        CarrierSense ch = oneFrameOver(50);
         assertThat(ch.advance(MS + Airtime.frameNs(100, 6) - 1)).isEmpty();
         List<Reception> got = ch.advance(2 * MS);
         assertThat(got).hasSize(1);
         assertThat(got.get(0).receiver()).isEqualTo(1);
         assertThat(got.get(0).frameId()).isEqualTo(7);
         assertThat(got.get(0).atNanos()).isEqualTo(MS + Airtime.frameNs(100, 6));
-        assertThat(got.get(0).powerDbm()).isCloseTo(-71.6, org.assertj.core.data.Offset.offset(0.1));
+        assertThat(got.get(0).powerDbm()).isCloseTo(-71.6, offset(0.1));
         assertThat(ch.counters()).containsExactly(new ChannelCounters(0, 1, 0, 0, 0, 0),
                 new ChannelCounters(1, 0, 1, 0, 0, 0));
     }
 
     @Test
     void beyondTheRangeAFrameIsLostByPropagation() {
-        CarrierSense ch = channel(2);
-        ch.place(0, 0, 0, 10);
-        ch.place(1, 150, 0, 10);
-        ch.advance(MS);
-        ch.transmit(0, 1, 100);
+        CarrierSense ch = oneFrameOver(150);
         assertThat(ch.advance(10 * MS)).isEmpty();
         assertThat(ch.counters().get(1)).isEqualTo(new ChannelCounters(1, 0, 0, 1, 0, 0));
     }
 
     @Test
     void framesSentAtTheSameInstantCollideEverywhere() {
-        CarrierSense ch = channel(3);
-        ch.place(0, 0, 0, 10);
-        ch.place(1, 30, 0, 10);
-        ch.place(2, 15, 20, 10);
+        CarrierSense ch = triangle();
         ch.advance(MS);
         ch.transmit(0, 1, 100);
         ch.transmit(1, 2, 100);
@@ -67,10 +57,7 @@ class CarrierSenseTest {
 
     @Test
     void aFrameThatFindsTheChannelBusyWaitsDifsAndABackoff() {
-        CarrierSense ch = channel(3);
-        ch.place(0, 0, 0, 10);
-        ch.place(1, 30, 0, 10);
-        ch.place(2, 15, 20, 10);
+        CarrierSense ch = triangle();
         ch.advance(MS);
         ch.transmit(0, 1, BEACON_BYTES);
         long firstEnd = MS + Airtime.frameNs(BEACON_BYTES, 6);
@@ -89,10 +76,7 @@ class CarrierSenseTest {
 
     @Test
     void framesWaitingBehindAnotherDrawTheirOwnBackoffEveryRound() {
-        CarrierSense ch = channel(3);
-        ch.place(0, 0, 0, 10);
-        ch.place(1, 30, 0, 10);
-        ch.place(2, 15, 20, 10);
+        CarrierSense ch = triangle();
         int rounds = 40;
         for (int i = 1; i <= rounds; i++) {
             ch.advance(i * 200 * MS);
@@ -176,6 +160,25 @@ class CarrierSenseTest {
         }
         all.addAll(ch.advance(forNanos + 100 * MS));
         return all;
+    }
+
+    /** Node 0 sends frame 7 of 100 bytes at 1 ms to node 1, {@code distanceM} away. */
+    private static CarrierSense oneFrameOver(double distanceM) {
+        CarrierSense ch = channel(2);
+        ch.place(0, 0, 0, 10);
+        ch.place(1, distanceM, 0, 10);
+        ch.advance(MS);
+        ch.transmit(0, 7, 100);
+        return ch;
+    }
+
+    /** Three nodes 25 to 30 m apart: each hears and senses the two others. */
+    private static CarrierSense triangle() {
+        CarrierSense ch = channel(3);
+        ch.place(0, 0, 0, 10);
+        ch.place(1, 30, 0, 10);
+        ch.place(2, 15, 20, 10);
+        return ch;
     }
 
     private static CarrierSense channel(int nodes) {
