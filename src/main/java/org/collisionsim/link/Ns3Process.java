@@ -7,6 +7,7 @@ import java.io.InputStreamReader;
 import java.io.OutputStreamWriter;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -23,6 +24,7 @@ public final class Ns3Process implements Channel {
     private static final long QUIT_WAIT_S = 5;
 
     private final Process process;
+    private final Path errors;
     private final BufferedWriter commands;
     private final BufferedReader answers;
     private final Thread hook;
@@ -33,8 +35,9 @@ public final class Ns3Process implements Channel {
     private boolean dirty = true;
     private boolean closed;
 
-    private Ns3Process(Process process, int nodes) {
+    private Ns3Process(Process process, int nodes, Path errors) {
         this.process = process;
+        this.errors = errors;
         this.nodes = nodes;
         this.commands = new BufferedWriter(new OutputStreamWriter(process.getOutputStream(), StandardCharsets.UTF_8));
         this.answers = new BufferedReader(new InputStreamReader(process.getInputStream(), StandardCharsets.UTF_8));
@@ -51,8 +54,10 @@ public final class Ns3Process implements Channel {
      */
     public static Ns3Process start(Path binary, Map<String, String> settings, int nodes, long ns3Seed, long ns3Run)
             throws IOException {
-        Process p = new ProcessBuilder(binary.toString()).redirectError(ProcessBuilder.Redirect.DISCARD).start();
-        Ns3Process ns3 = new Ns3Process(p, nodes);
+        // ns-3 reports its own faults (an NS_FATAL_ERROR, an assertion) on stderr: kept to explain an early end
+        Path errors = Files.createTempFile(binary.getParent(), "stderr-", ".txt");
+        Process p = new ProcessBuilder(binary.toString()).redirectError(errors.toFile()).start();
+        Ns3Process ns3 = new Ns3Process(p, nodes, errors);
         StringBuilder init = new StringBuilder("init nodes=").append(nodes).append(" seed=").append(ns3Seed)
                 .append(" run=").append(ns3Run);
         settings.forEach((k, v) -> init.append(' ').append(k).append('=').append(v));
@@ -162,6 +167,11 @@ public final class Ns3Process implements Channel {
         } catch (IllegalStateException e) {
             // the JVM is shutting down: the hook runs anyway, harmlessly
         }
+        try {
+            Files.deleteIfExists(errors);
+        } catch (IOException e) {
+            // a leftover file in target/ns3/ is harmless
+        }
     }
 
     private void command(String line) {
@@ -185,7 +195,7 @@ public final class Ns3Process implements Channel {
     private String answer() throws IOException {
         String line = answers.readLine();
         if (line == null) {
-            throw new IOException("ns-3 ended unexpectedly (exit " + exitCode() + ")");
+            throw new IOException("ns-3 ended unexpectedly (exit " + exitCode() + ")" + lastError());
         }
         if (line.startsWith("error ")) {
             throw new IOException("ns-3: " + line.substring(6));
@@ -199,6 +209,16 @@ public final class Ns3Process implements Channel {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return "none";
+        }
+    }
+
+    /** The last line ns-3 wrote on stderr, as ": line", or nothing. */
+    private String lastError() {
+        try {
+            List<String> lines = Files.readAllLines(errors, StandardCharsets.UTF_8);
+            return lines.isEmpty() ? "" : ": " + lines.get(lines.size() - 1);
+        } catch (IOException e) {
+            return "";
         }
     }
 

@@ -25,15 +25,32 @@ class LinkModelsTest {
     }
 
     @Test
+    void theCarrierSenseChannelComesWithEitherLoss() throws InputException {
+        assertThat(LinkModels.parse("csma")).isEqualTo(new CsmaLink(new ThesisLoss()));
+        assertThat(LinkModels.parse("CSMA:LogDistance")).isEqualTo(new CsmaLink(LogDistanceLoss.defaults()));
+        assertThat(LogDistanceLoss.defaults().senseRangeM()).isBetween(110.0, 111.0);
+    }
+
+    @Test
+    void aSharedChannelIsRefusedOffVirtualTime() throws InputException {
+        assertThat(LinkModels.parse("csma", true)).isInstanceOf(SharedChannel.class);
+        assertThat(LinkModels.parse("80211a", false)).isEqualTo(new Wifi80211a());
+        assertThatThrownBy(() -> LinkModels.parse("csma", false)).isInstanceOf(InputException.class)
+                .hasMessage("--link csma: a shared channel runs on virtual time only (the emulator's default clock), "
+                        + "not with --clock scaled or --speedup");
+    }
+
+    @Test
     void specReadsBack() throws InputException {
-        for (String spec : new String[] {"unrestricted", "80211a", "fixed:150", "fixed:12.5"}) {
+        for (String spec : new String[] {"unrestricted", "80211a", "fixed:150", "fixed:12.5", "csma",
+                "csma:logdistance"}) {
             assertThat(LinkModels.parse(spec).spec()).isEqualTo(spec);
         }
     }
 
     @ParameterizedTest
     @ValueSource(strings = {"", "wifi", "fixed", "fixed:", "fixed:abc", "fixed:-5", "fixed:0", "fixed:NaN",
-            "fixed:Infinity", "80211b"})
+            "fixed:Infinity", "80211b", "csma:friis", "ns3:"})
     void badInputIsOneLineNamingTheOption(String spec) {
         assertThatThrownBy(() -> LinkModels.parse(spec))
                 .isInstanceOf(InputException.class)
