@@ -7,7 +7,9 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import org.collisionsim.mission.InputException;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
@@ -49,8 +51,15 @@ class Ns3ProcessTest {
     }
 
     @Test
+    void theSpectrumPhyHearsAt50mToo() throws IOException {
+        Ns3Link spectrum = new Ns3Link(null, with("phy", "spectrum"), defaults.binary());
+        assertThat(beacons(spectrum, 50, 1)).hasSize(FRAMES);
+        assertThat(beacons(spectrum, 300, 1)).isEmpty();
+    }
+
+    @Test
     void theSameCommandsGiveTheSameAnswers() throws IOException {
-        Ns3Link fading = new Ns3Link(null, withNakagami(), defaults.binary());
+        Ns3Link fading = new Ns3Link(null, with("loss", "nakagami"), defaults.binary());
         String first = beacons(fading, 120, 7).toString();
         assertThat(beacons(fading, 120, 7).toString()).isEqualTo(first);
         assertThat(beacons(fading, 120, 8).toString()).isNotEqualTo(first);
@@ -91,9 +100,10 @@ class Ns3ProcessTest {
         }
     }
 
-    private static java.util.Map<String, String> withNakagami() {
-        java.util.Map<String, String> s = new java.util.LinkedHashMap<>(defaults.settings());
-        s.put("loss", "nakagami");
+    /** The default settings but one. */
+    private static Map<String, String> with(String key, String value) {
+        Map<String, String> s = new LinkedHashMap<>(defaults.settings());
+        s.put(key, value);
         return s;
     }
 
