@@ -33,21 +33,21 @@ class Ns3ProcessTest {
     }
 
     @Test
-    void twoNodesAt50mHearEachOtherAndAt300mDoNot() throws IOException {
+    void twoNodesAt50mHearEachOtherAndAt150mDoNot() throws IOException {
         List<Reception> near = beacons(defaults, 50, 1);
         assertThat(near).hasSize(FRAMES);
         assertThat(near.get(0).receiver()).isEqualTo(1);
         assertThat(near.get(0).powerDbm()).isBetween(-73.0, -70.0); // 16 dBm + 2 × 5 dBi − 97.6 dB
         assertThat(near.get(0).atNanos()).isGreaterThan(20 * MS);
-        assertThat(beacons(defaults, 300, 1)).isEmpty();
+        assertThat(beacons(defaults, 150, 1)).isEmpty(); // −82 dBm, where frames are no longer detected, at 111 m
     }
 
     @Test
-    void withNs3sOwn0dBiAntennasTheRangeEndsBefore150m(@TempDir Path tmp) throws Exception {
+    void withNs3sOwn0dBiAntennasTheRangeEndsNear50m(@TempDir Path tmp) throws Exception {
         Path file = Files.writeString(tmp.resolve("ns3.properties"), "txGainDbi = 0\nrxGainDbi = 0\n");
         Ns3Link bare = (Ns3Link) LinkModels.parse("ns3:" + file);
         assertThat(beacons(bare, 50, 1)).hasSize(FRAMES);
-        assertThat(beacons(bare, 150, 1)).isEmpty();
+        assertThat(beacons(bare, 75, 1)).isEmpty(); // −82 dBm at 51.5 m
     }
 
     @Test
