@@ -16,6 +16,8 @@ import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.geo.UtmPoint;
 import org.collisionsim.link.Channel;
 import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DeliveryTally;
 import org.collisionsim.link.Reception;
 import org.collisionsim.link.SharedChannel;
 import org.collisionsim.protocol.Datagram;
@@ -55,6 +57,9 @@ final class ChannelCarrier {
     private final PriorityQueue<HandOff> handOffs = new PriorityQueue<>(BY_TIME);
     private Channel channel;
     private SplittableRandom jitter;
+    /** Where each drone was placed last (null: no fix yet). */
+    private UtmPoint[] placed;
+    private final DeliveryTally tally = new DeliveryTally();
     private long nextFrameId;
     private long placedNanos = -1;
     private int open;
@@ -82,7 +87,7 @@ final class ChannelCarrier {
         }
         byte[] bytes = new byte[payload.remaining()];
         payload.duplicate().get(bytes);
-        Frame f = new Frame(nextFrameId++, droneId, bytes, nowNanos);
+        Frame f = new Frame(nextFrameId++, droneId, bytes, nowNanos, new int[droneIds.size()]);
         onAir.put(f.id(), f);
         bySendTime.addLast(f);
         exchange.carried(droneIds.size() - 1);
@@ -105,6 +110,7 @@ final class ChannelCarrier {
         while (!handOffs.isEmpty() && handOffs.peek().atNanos() <= nowNanos) {
             HandOff h = handOffs.poll();
             runTo(h.atNanos());
+            tallyAttempts(h);
             channel.transmit(h.node(), h.frameId(), h.sizeBytes());
         }
         runTo(nowNanos);
@@ -118,6 +124,9 @@ final class ChannelCarrier {
         for (Reception r : channel.advance(atNanos)) {
             Frame f = onAir.get(r.frameId());
             if (f != null) {
+                if (f.bins()[r.receiver()] >= 0) {
+                    tally.delivered(f.bins()[r.receiver()], r.atNanos() - f.sentNanos());
+                }
                 exchange.deliver(droneIds.get(r.receiver()),
                         new Datagram(f.senderId(), r.atNanos(), ByteBuffer.wrap(f.payload())));
             }
@@ -126,10 +135,22 @@ final class ChannelCarrier {
             placedNanos = atNanos;
             for (int node = 0; node < positions.size(); node++) {
                 UtmPoint p = positions.get(node).get();
+                placed[node] = p;
                 if (p != null) { // before its first fix a drone is nowhere: it neither hears nor is heard
                     channel.place(node, p.eastingM(), p.northingM(), p.altM());
                 }
             }
+        }
+    }
+
+    /** Every other placed drone could receive the frame: counted by its distance from the sender now. */
+    private void tallyAttempts(HandOff h) {
+        Frame f = onAir.get(h.frameId());
+        UtmPoint from = placed[h.node()];
+        for (int node = 0; node < f.bins().length; node++) {
+            UtmPoint to = placed[node];
+            f.bins()[node] = node == h.node() || from == null || to == null ? -1
+                    : tally.attempt(Math.hypot(from.horizontalDistanceM(to), to.altM() - from.altM()));
         }
     }
 
@@ -141,14 +162,16 @@ final class ChannelCarrier {
         }
     }
 
-    /** Each drone's counters, its id as their node, in the order the radios opened: live, or as the channel closed. */
-    synchronized List<ChannelCounters> counters() {
+    /** What the channel did so far (after it closed, what it did until then), per drone by id. */
+    synchronized ChannelReport report() {
         List<ChannelCounters> c = channel == null ? List.of() : open > 0 ? channel.counters() : lastCounters;
-        return c.stream().map(n -> new ChannelCounters(droneIds.get(n.node()), n.sent(), n.received(),
-                n.lostByPropagation(), n.lostByCollision(), n.deferred())).toList();
+        List<ChannelCounters> perDrone = c.stream().map(n -> new ChannelCounters(droneIds.get(n.node()), n.sent(),
+                n.received(), n.lostByPropagation(), n.lostByCollision(), n.deferred())).toList();
+        return new ChannelReport(perDrone, tally.bins(), tally.meanLatencyMs(), tally.maxLatencyMs());
     }
 
     private void open() {
+        placed = new UtmPoint[droneIds.size()];
         jitter = new SplittableRandom(exchange.drawSeed());
         try {
             channel = link.open(droneIds.size(), exchange.drawSeed());
@@ -157,7 +180,8 @@ final class ChannelCarrier {
         }
     }
 
-    private record Frame(long id, int senderId, byte[] payload, long sentNanos) {
+    /** {@code bins}: per node, the distance bin of its possible reception (−1: none), filled at the hand-off. */
+    private record Frame(long id, int senderId, byte[] payload, long sentNanos, int[] bins) {
     }
 
     /** When a frame reaches the channel's MAC, after its host's delay. */

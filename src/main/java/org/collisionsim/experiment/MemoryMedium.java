@@ -8,7 +8,7 @@ import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.avoidance.RadioFrame;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.geo.UtmPoint;
-import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.SharedChannel;
 import org.collisionsim.protocol.Datagram;
@@ -51,8 +51,8 @@ final class MemoryMedium implements RadioMedium {
     }
 
     @Override
-    public List<ChannelCounters> channelCounters() {
-        return carrier == null ? List.of() : carrier.counters();
+    public ChannelReport channelReport() {
+        return carrier == null ? ChannelReport.NONE : carrier.report();
     }
 
     private final class MemoryRadio implements DroneRadio {

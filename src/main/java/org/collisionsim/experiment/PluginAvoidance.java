@@ -189,7 +189,7 @@ public final class PluginAvoidance implements Avoidance {
             sent = drones.stream().mapToLong(PluginDrone::radioSent).sum();
         }
         return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign(),
-                medium.channelCounters());
+                medium.channelReport());
     }
 
     /** The test is over: every drone's last callback, then its timers and radio stop. */

@@ -1,11 +1,10 @@
 package org.collisionsim.experiment;
 
 import java.io.IOException;
-import java.util.List;
 import java.util.function.Supplier;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.geo.UtmPoint;
-import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.protocol.Radio;
 
@@ -34,8 +33,8 @@ interface RadioMedium {
     /** What the link model decided so far. */
     BeaconExchange.Stats stats();
 
-    /** What a {@link org.collisionsim.link.SharedChannel} saw, per drone (its id as node); empty for a per-beacon link. */
-    default List<ChannelCounters> channelCounters() {
-        return List.of();
+    /** What a {@link org.collisionsim.link.SharedChannel} did; {@link ChannelReport#NONE} for a per-beacon link. */
+    default ChannelReport channelReport() {
+        return ChannelReport.NONE;
     }
 }

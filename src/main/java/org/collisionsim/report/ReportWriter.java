@@ -13,6 +13,8 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DistanceBin;
 import java.util.Locale;
 import java.util.Map;
 import org.collisionsim.geo.GeoPoint;
@@ -170,14 +172,27 @@ public final class ReportWriter {
         beacons.put("lostByModel", r.beacons().lostByModel());
         beacons.put("malformed", r.beacons().malformed());
         beacons.put("foreign", r.beacons().foreign());
-        if (!r.beacons().channel().isEmpty()) {
-            beacons.put("lostByCollision", r.beacons().lostByCollision());
-            beacons.put("deferred", r.beacons().deferred());
+        ChannelReport channel = r.beacons().channel();
+        if (!channel.isEmpty()) {
+            beacons.put("lostByCollision", channel.lostByCollision());
+            beacons.put("deferred", channel.deferred());
+            putMs(beacons, "meanLatencyMs", channel.meanLatencyMs());
+            putMs(beacons, "maxLatencyMs", channel.maxLatencyMs());
             ArrayNode perDrone = beacons.putArray("channel");
-            for (ChannelCounters c : r.beacons().channel()) {
+            for (ChannelCounters c : channel.perDrone()) {
                 perDrone.addObject().put("drone", c.node()).put("sent", c.sent()).put("received", c.received())
                         .put("lostByPropagation", c.lostByPropagation()).put("lostByCollision", c.lostByCollision())
                         .put("deferred", c.deferred());
+            }
+            ArrayNode byDistance = beacons.putArray("byDistance");
+            for (DistanceBin b : channel.byDistance()) {
+                ObjectNode n = byDistance.addObject().put("fromM", b.fromM());
+                if (Double.isInfinite(b.toM())) {
+                    n.putNull("toM");
+                } else {
+                    n.put("toM", b.toM());
+                }
+                n.put("attempts", b.attempts()).put("delivered", b.delivered());
             }
         }
         ObjectNode cfg = root.putObject("configuration");
@@ -215,18 +230,40 @@ public final class ReportWriter {
                 r.hasNonNull("abortReason") ? r.get("abortReason").asText() : null, r.path("testDurationS").asDouble(),
                 drones, collisions, minSep.isNumber() ? minSep.asDouble() : Double.NaN,
                 new BeaconStats(b.path("sent").asLong(), b.path("delivered").asLong(), b.path("lostByModel").asLong(),
-                        b.path("malformed").asLong(), b.path("foreign").asLong(), channel(b.path("channel"))),
+                        b.path("malformed").asLong(), b.path("foreign").asLong(), channel(b)),
                 configuration);
     }
 
-    private static List<ChannelCounters> channel(JsonNode perDrone) {
-        List<ChannelCounters> out = new ArrayList<>();
-        for (JsonNode c : perDrone) {
-            out.add(new ChannelCounters(c.path("drone").asInt(), c.path("sent").asLong(), c.path("received").asLong(),
-                    c.path("lostByPropagation").asLong(), c.path("lostByCollision").asLong(),
-                    c.path("deferred").asLong()));
+    private static ChannelReport channel(JsonNode beacons) {
+        if (!beacons.has("channel")) {
+            return ChannelReport.NONE;
         }
-        return out;
+        List<ChannelCounters> perDrone = new ArrayList<>();
+        for (JsonNode c : beacons.path("channel")) {
+            perDrone.add(new ChannelCounters(c.path("drone").asInt(), c.path("sent").asLong(),
+                    c.path("received").asLong(), c.path("lostByPropagation").asLong(),
+                    c.path("lostByCollision").asLong(), c.path("deferred").asLong()));
+        }
+        List<DistanceBin> byDistance = new ArrayList<>();
+        for (JsonNode b : beacons.path("byDistance")) {
+            byDistance.add(new DistanceBin(b.path("fromM").asDouble(),
+                    b.path("toM").isNumber() ? b.path("toM").asDouble() : Double.POSITIVE_INFINITY,
+                    b.path("attempts").asLong(), b.path("delivered").asLong()));
+        }
+        return new ChannelReport(perDrone, byDistance, ms(beacons.path("meanLatencyMs")),
+                ms(beacons.path("maxLatencyMs")));
+    }
+
+    private static void putMs(ObjectNode n, String key, double ms) {
+        if (Double.isNaN(ms)) {
+            n.putNull(key);
+        } else {
+            n.put(key, round(ms));
+        }
+    }
+
+    private static double ms(JsonNode n) {
+        return n.isNumber() ? n.asDouble() : Double.NaN;
     }
 
     private static double round(double v) {

@@ -9,6 +9,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.geo.Geodesy;
+import org.collisionsim.link.DistanceBin;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.plot.IntervalMarker;
@@ -30,6 +31,7 @@ public final class RunPlots {
     public static final String DIR = "plots";
     public static final String DISTANCE_PNG = "distance.png";
     public static final String SPEED_PNG = "speed.png";
+    public static final String DELIVERY_PNG = "delivery.png";
     public static final int WIDTH_PX = 900;
     public static final int HEIGHT_PX = 500;
 
@@ -71,11 +73,38 @@ public final class RunPlots {
         return chart("Ground speed", "speed (m/s)", data, r);
     }
 
-    /** plots/distance.png and plots/speed.png in {@code outDir}, each through a temporary file. */
+    /** The share of possible receptions that happened, against the distance between sender and receiver. */
+    public JFreeChart delivery(RunResult r) {
+        XYSeries s = new XYSeries("delivered");
+        for (DistanceBin b : r.beacons().channel().byDistance()) {
+            if (!Double.isInfinite(b.toM())) { // the open last bin has no middle to plot at
+                s.add((b.fromM() + b.toM()) / 2, 100 * b.ratio());
+            }
+        }
+        JFreeChart chart = ChartFactory.createXYLineChart("Delivery against distance — " + r.scenario() + ", link "
+                + r.configuration().getOrDefault("link", "?"), "distance between the drones (m), 50 m bins",
+                "receptions delivered (%)", new XYSeriesCollection(s), PlotOrientation.VERTICAL, false, true, false);
+        XYPlot plot = chart.getXYPlot();
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
+        plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
+        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, true);
+        renderer.setSeriesStroke(0, new BasicStroke(1.8f));
+        plot.setRenderer(renderer);
+        return chart;
+    }
+
+    /**
+     * plots/distance.png and plots/speed.png in {@code outDir}, and plots/delivery.png over a shared channel, each
+     * through a temporary file.
+     */
     public void write(RunResult r, Path outDir) throws IOException {
         Path dir = outDir.resolve(DIR);
         writePng(distance(r), dir.resolve(DISTANCE_PNG));
         writePng(speed(r), dir.resolve(SPEED_PNG));
+        if (!r.beacons().channel().byDistance().isEmpty()) {
+            writePng(delivery(r), dir.resolve(DELIVERY_PNG));
+        }
     }
 
     public static void writePng(JFreeChart chart, Path target) throws IOException {

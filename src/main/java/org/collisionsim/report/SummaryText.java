@@ -2,6 +2,8 @@ package org.collisionsim.report;
 
 import java.util.Locale;
 import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DistanceBin;
 import java.util.Map;
 
 /** summary.txt: what the thesis' results dialog shows, then the configuration used. */
@@ -53,13 +55,22 @@ public final class SummaryText {
                     + "%d malformed, %d foreign%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed(),
                     b.foreign()));
         }
-        if (!b.channel().isEmpty()) {
-            sb.append(String.format(Locale.ROOT, "Channel: %d receptions lost by collision, %d frames deferred%n",
-                    b.lostByCollision(), b.deferred()));
-            for (ChannelCounters c : b.channel()) {
+        ChannelReport channel = b.channel();
+        if (!channel.isEmpty()) {
+            sb.append(String.format(Locale.ROOT, "Channel: %d receptions lost by collision, %d frames deferred, "
+                    + "latency %.3f ms mean, %.3f ms max%n", channel.lostByCollision(), channel.deferred(),
+                    channel.meanLatencyMs(), channel.maxLatencyMs()));
+            for (ChannelCounters c : channel.perDrone()) {
                 sb.append(String.format(Locale.ROOT, "    drone %d: %d sent, %d received, %d lost by propagation, "
                         + "%d by collision, %d deferred%n", c.node(), c.sent(), c.received(), c.lostByPropagation(),
                         c.lostByCollision(), c.deferred()));
+            }
+            sb.append("Delivery by distance:\n");
+            for (DistanceBin d : channel.byDistance()) {
+                String range = Double.isInfinite(d.toM()) ? String.format(Locale.ROOT, "%.0f m or more", d.fromM())
+                        : String.format(Locale.ROOT, "%.0f - %.0f m", d.fromM(), d.toM());
+                sb.append(String.format(Locale.ROOT, "    %-14s %5.1f %% of %d%n", range + ":", 100 * d.ratio(),
+                        d.attempts()));
             }
         }
         sb.append("\nConfiguration\n");

@@ -10,6 +10,8 @@ import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.clock.ManualClock;
 import org.collisionsim.geo.UtmPoint;
 import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DistanceBin;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.link.CsmaLink;
@@ -41,10 +43,14 @@ class ChannelCarrierTest {
         assertThat(got.get(0).payload()).isEqualTo(ByteBuffer.wrap(new byte[] {1, 2, 3}));
         assertThat(medium.stats().delivered()).isEqualTo(1);
         assertThat(medium.stats().lostByModel()).isZero();
-        assertThat(medium.channelCounters()).extracting(ChannelCounters::node).containsExactly(1, 2);
+        ChannelReport report = medium.channelReport();
+        assertThat(report.perDrone()).extracting(ChannelCounters::node).containsExactly(1, 2);
+        // both directions were possible receptions 50 m apart; one happened, within the host's delay and the airtime
+        assertThat(report.byDistance()).containsExactly(new DistanceBin(50, 100, 1, 1));
+        assertThat(report.meanLatencyMs()).isBetween(0.2, 1.3);
         one.close();
         two.close();
-        assertThat(medium.channelCounters().get(1).received()).isEqualTo(1); // kept after the channel closed
+        assertThat(medium.channelReport().perDrone().get(1).received()).isEqualTo(1); // kept after the channel closed
     }
 
     @Test

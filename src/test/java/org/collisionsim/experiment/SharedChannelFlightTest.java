@@ -28,8 +28,13 @@ class SharedChannelFlightTest {
         assertThat(r.outcome()).isEqualTo("completed");
         assertThat(r.collisions()).isEmpty();
         assertThat(r.beacons().delivered()).isPositive();
-        assertThat(r.beacons().channel()).hasSize(2).allSatisfy(c -> assertThat(c.received()).isPositive());
-        assertThat(temp.resolve("csma").resolve("summary.txt")).content().contains("Channel: ");
+        assertThat(r.beacons().channel().perDrone()).hasSize(2)
+                .allSatisfy(c -> assertThat(c.received()).isPositive());
+        // the drones start 1.4 km apart and pass within 10 m: delivery falls with the distance
+        assertThat(r.beacons().channel().byDistance().get(0).ratio())
+                .isGreaterThan(r.beacons().channel().byDistance().get(20).ratio());
+        assertThat(temp.resolve("csma").resolve("summary.txt")).content().contains("Channel: ", "Delivery by distance:");
+        assertThat(temp.resolve("csma").resolve("plots").resolve("delivery.png")).isNotEmptyFile();
     }
 
     @Tag("ns3")
@@ -40,7 +45,8 @@ class SharedChannelFlightTest {
         run("ns3", "ns3-b");
         assertThat(first.outcome()).isEqualTo("completed");
         assertThat(first.collisions()).isEmpty();
-        assertThat(first.beacons().channel()).hasSize(2).allSatisfy(c -> assertThat(c.received()).isPositive());
+        assertThat(first.beacons().channel().perDrone()).hasSize(2)
+                .allSatisfy(c -> assertThat(c.received()).isPositive());
         for (String f : FILES) {
             assertThat(temp.resolve("ns3-b").resolve(f)).as(f).hasSameBinaryContentAs(temp.resolve("ns3-a").resolve(f));
         }

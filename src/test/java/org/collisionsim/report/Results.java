@@ -2,6 +2,7 @@ package org.collisionsim.report;
 
 import java.util.LinkedHashMap;
 import java.util.List;
+import org.collisionsim.link.ChannelReport;
 import java.util.Map;
 
 /** Run results with known numbers, built by hand. */
@@ -31,7 +32,7 @@ final class Results {
         config.put("protocol", protocol);
         double duration = drones.stream().mapToDouble(DroneResult::flightTimeS).max().orElse(0);
         return new RunResult("1-perpendicular", "emulated", protocol, 30, 7, outcome, abortReason, duration, drones,
-                collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, List.of()) : BeaconStats.NONE,
+                collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, ChannelReport.NONE) : BeaconStats.NONE,
                 config);
     }
 }
