@@ -73,6 +73,7 @@ public final class PluginAvoidance implements Avoidance {
         m.put("protocol", protocol.name());
         if (medium != null) {
             m.put("link", medium.link().spec());
+            medium.link().settings().forEach((k, v) -> m.put("link." + k, v));
         }
         protocol.parameters().forEach((k, v) -> m.put("protocol." + k, v));
         return m;

@@ -1,5 +1,6 @@
 package org.collisionsim.link;
 
+import java.util.Map;
 import java.util.random.RandomGenerator;
 
 /**
@@ -19,4 +20,9 @@ public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a, 
 
     /** The CLI form, as {@link LinkModels#parse} reads it. */
     String spec();
+
+    /** Settings the spec does not spell out (an {@code ns3:FILE}'s), for a run's record of its configuration. */
+    default Map<String, String> settings() {
+        return Map.of();
+    }
 }

@@ -13,7 +13,7 @@ import org.collisionsim.mission.InputException;
  * settings of FILE ({@link Ns3Settings}) over the defaults.
  *
  * @param file     the settings file, null for the defaults
- * @param settings every setting, as the ns-3 program reads them
+ * @param settings every setting, as the ns-3 program reads them (so a run's summary records them all)
  * @param binary   the built ns-3 program
  */
 public record Ns3Link(Path file, Map<String, String> settings, Path binary) implements SharedChannel {

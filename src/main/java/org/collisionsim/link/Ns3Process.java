@@ -137,11 +137,6 @@ public final class Ns3Process implements Channel {
         return out;
     }
 
-    /** Whether the process is still running. */
-    public boolean alive() {
-        return process.isAlive();
-    }
-
     @Override
     public synchronized void close() {
         if (closed) {

@@ -47,6 +47,8 @@ class SharedChannelFlightTest {
         assertThat(first.collisions()).isEmpty();
         assertThat(first.beacons().channel().perDrone()).hasSize(2)
                 .allSatisfy(c -> assertThat(c.received()).isPositive());
+        assertThat(first.configuration()).containsEntry("link", "ns3").containsEntry("link.loss", "logdistance")
+                .containsEntry("link.txGainDbi", "5");
         for (String f : FILES) {
             assertThat(temp.resolve("ns3-b").resolve(f)).as(f).hasSameBinaryContentAs(temp.resolve("ns3-a").resolve(f));
         }

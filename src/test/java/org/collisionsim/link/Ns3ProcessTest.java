@@ -67,10 +67,12 @@ class Ns3ProcessTest {
 
     @Test
     void theProcessIsGoneAfterClose() throws IOException {
-        Ns3Process p = (Ns3Process) defaults.open(2, 1);
-        assertThat(p.alive()).isTrue();
-        p.close();
-        assertThat(p.alive()).isFalse();
+        Channel ch = defaults.open(2, 1);
+        List<ProcessHandle> running = ProcessHandle.current().children()
+                .filter(p -> p.info().command().orElse("").endsWith("radio-lockstep")).toList();
+        assertThat(running).hasSize(1);
+        ch.close();
+        assertThat(running.get(0).isAlive()).isFalse();
     }
 
     @Test
