@@ -50,6 +50,16 @@ class BenchCommandTest {
     }
 
     @Test
+    void linkPrintsDeliveryAgainstDistanceAndUnderContention() {
+        String out = run("bench", "link", "--link", "csma:logdistance", "--drones", "2,20", "--seconds", "2");
+        assertThat(out).contains("bench link: csma:logdistance, seed 1");
+        // ns-3's default path loss with 5 dBi antennas: everything within 110 m, nothing beyond
+        assertThat(out).containsPattern("\\n +50 m +100\\.0 %\\n").containsPattern("\\n +150 m +0\\.0 %\\n");
+        // 2 s at 5 Hz: 10 frames a drone, all heard by the other within 100 m
+        assertThat(out).containsPattern("\\n +2 +20 +100\\.0% ").containsPattern("\\n +20 +200 ");
+    }
+
+    @Test
     void flightOnVirtualTimeRunsAsFastAsTheCpuAllows() {
         String out = run("bench", "flight", "--drones", "3", "--duration", "30");
         assertThat(out).contains("outcome:                   completed", "clock:                     virtual");
