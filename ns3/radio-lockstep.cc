@@ -43,6 +43,14 @@ struct Counters
 std::vector<Counters> g_counters;
 std::vector<SignalNoiseDbm> g_lastSniff; // the PHY's last successful reception, per node
 
+// To tell a collision from a frame too weak to matter: the mean path loss (without fading, so no random draw
+// is taken from the channel's streams), every node's mobility, and who sends from which address.
+Ptr<PropagationLossModel> g_meanLoss;
+std::vector<Ptr<MobilityModel>> g_mobility;
+std::map<Mac48Address, uint32_t> g_nodeOf;
+// ns-3's ThresholdPreambleDetectionModel detects no frame below this (its MinimumRssi, the 802.11a sensitivity).
+const double kDetectDbm = -82;
+
 std::map<std::string, std::string> g_settings = {
     {"nodes", "2"},
     {"seed", "1"},
@@ -88,8 +96,28 @@ OnSniff(uint32_t node, Ptr<const Packet>, uint16_t, WifiTxVector, MpduInfo, Sign
     g_lastSniff[node] = signal;
 }
 
+double Number(const std::string& key);
+
+// Whether the frame in {@code packet} (a PSDU: MAC header first) reached {@code node} strong enough to be detected
+// had it been alone: only then did another frame, not the distance, cost it.
+bool
+Detectable(uint32_t node, Ptr<const Packet> packet)
+{
+    WifiMacHeader header;
+    if (packet->PeekHeader(header) == 0 || g_nodeOf.count(header.GetAddr2()) == 0)
+    {
+        return false;
+    }
+    uint32_t sender = g_nodeOf[header.GetAddr2()];
+    double rxDbm = g_meanLoss->CalcRxPower(Number("txPowerDbm") + Number("txGainDbi"),
+                                           g_mobility[sender],
+                                           g_mobility[node]) +
+                   Number("rxGainDbi");
+    return rxDbm >= kDetectDbm;
+}
+
 void
-OnRxDrop(uint32_t node, Ptr<const Packet>, WifiPhyRxfailureReason reason)
+OnRxDrop(uint32_t node, Ptr<const Packet> packet, WifiPhyRxfailureReason reason)
 {
     switch (reason)
     {
@@ -99,7 +127,15 @@ OnRxDrop(uint32_t node, Ptr<const Packet>, WifiPhyRxfailureReason reason)
     case RECEPTION_ABORTED_BY_TX:
     case PREAMBLE_DETECTION_PACKET_SWITCH:
     case FRAME_CAPTURE_PACKET_SWITCH:
-        g_counters[node].collided++;
+        // dropped because the PHY was busy; a frame too weak to be detected counts as lost to the distance
+        if (Detectable(node, packet))
+        {
+            g_counters[node].collided++;
+        }
+        else
+        {
+            g_counters[node].undecoded++;
+        }
         break;
     default:
         g_counters[node].undecoded++;
@@ -195,6 +231,20 @@ MakeLoss()
     return first;
 }
 
+// The same path loss without the Nakagami fading: the mean received power, for telling collisions apart.
+Ptr<PropagationLossModel>
+MakeMeanLoss(Ptr<PropagationLossModel> loss)
+{
+    if (Setting("loss") != "nakagami")
+    {
+        return loss;
+    }
+    Ptr<LogDistancePropagationLossModel> m = CreateObject<LogDistancePropagationLossModel>();
+    m->SetAttribute("Exponent", DoubleValue(Number("lossExponent")));
+    m->SetAttribute("ReferenceLoss", DoubleValue(Number("referenceLossDb")));
+    return m;
+}
+
 Ptr<PropagationDelayModel>
 MakeDelay()
 {
@@ -230,6 +280,7 @@ NetDeviceContainer
 Build(NodeContainer& nodes)
 {
     Ptr<PropagationLossModel> loss = MakeLoss();
+    g_meanLoss = MakeMeanLoss(loss);
     Ptr<PropagationDelayModel> delay = MakeDelay();
 
     WifiHelper wifi;
@@ -289,6 +340,8 @@ Connect(const NetDeviceContainer& devices)
     for (uint32_t i = 0; i < devices.GetN(); i++)
     {
         Ptr<WifiNetDevice> dev = DynamicCast<WifiNetDevice>(devices.Get(i));
+        g_nodeOf[Mac48Address::ConvertFrom(dev->GetAddress())] = i;
+        g_mobility.push_back(dev->GetNode()->GetObject<MobilityModel>());
         dev->SetReceiveCallback(MakeBoundCallback(&OnRx, i));
         Ptr<WifiPhy> phy = dev->GetPhy();
         phy->TraceConnectWithoutContext("MonitorSnifferRx", MakeBoundCallback(&OnSniff, i));
