@@ -62,7 +62,9 @@ class Ns3ChildProcessTest {
                 "--out", temp.resolve("out").toString());
     }
 
+    /** The channel's ns-3 process, once the test flies (the settings' check at start-up runs one briefly too). */
     private static ProcessHandle awaitNs3(ChildCli cli) {
+        cli.awaitOutput("phase: test in progress", 120);
         cli.await("an ns-3 process", 120, () -> !ns3Of(cli).isEmpty());
         return ns3Of(cli).get(0);
     }

@@ -21,9 +21,13 @@ import org.collisionsim.protocol.Datagram;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.parallel.ResourceLock;
 
 /** The in-memory medium over a shared channel: datagrams arrive later, stamped with the channel's time. */
 class ChannelCarrierTest {
+
+    /** The lock of the tests that start ns-3 processes in this JVM (Ns3ProcessTest says why). */
+    private static final String NS3_CHILDREN = "collisionsim-ns3-children";
 
     private static final long MS = 1_000_000;
 
@@ -73,6 +77,7 @@ class ChannelCarrierTest {
     }
 
     @Tag("ns3")
+    @ResourceLock(NS3_CHILDREN)
     @Test
     void overNs3TheProcessEndsWithTheLastRadio() throws Exception {
         Assumptions.assumeTrue(Ns3Program.installed(), "ns-3 is not installed");

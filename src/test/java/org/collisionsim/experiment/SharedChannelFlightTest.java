@@ -16,6 +16,9 @@ import org.junit.jupiter.api.parallel.ResourceLock;
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class SharedChannelFlightTest {
 
+    /** The lock of the tests that start ns-3 processes in this JVM (Ns3ProcessTest says why). */
+    private static final String NS3_CHILDREN = "collisionsim-ns3-children";
+
     private static final String[] FILES = {"summary.json", "summary.txt", "drone-1.csv", "drone-2.csv",
         "protocol-states.csv"};
 
@@ -38,6 +41,7 @@ class SharedChannelFlightTest {
     }
 
     @Tag("ns3")
+    @ResourceLock(NS3_CHILDREN)
     @Test
     void overNs3TheRunRepeatsToTheByte() throws Exception {
         Assumptions.assumeTrue(Ns3Program.installed(), "ns-3 is not installed (" + Ns3Program.PACKAGES + ")");

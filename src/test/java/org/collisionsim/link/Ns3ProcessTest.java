@@ -16,10 +16,18 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.api.parallel.ResourceLock;
 
 /** The real ns-3 program, built from ns3/ if need be; skipped where ns-3 is not installed. */
 @Tag("ns3")
+@ResourceLock(Ns3ProcessTest.NS3_CHILDREN)
 class Ns3ProcessTest {
+
+    /**
+     * Held by the tests that start ns-3 processes in this JVM, so that those counting them see only their own
+     * (Ns3ProgramTest holds it too, and the same name stands in ChannelCarrierTest and SharedChannelFlightTest).
+     */
+    static final String NS3_CHILDREN = "collisionsim-ns3-children";
 
     private static final long MS = 1_000_000;
     private static final int FRAMES = 50;

@@ -11,9 +11,11 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.api.parallel.ResourceLock;
 
 /** The ns-3 program is built where it is missing, and only then. */
 @Tag("ns3")
+@ResourceLock(Ns3ProcessTest.NS3_CHILDREN)
 class Ns3ProgramTest {
 
     @Test
