@@ -70,6 +70,7 @@ public final class PluginAvoidance implements Avoidance {
         m.put("protocol", protocol.name());
         if (medium != null) {
             m.put("link", medium.link().spec());
+            medium.link().settings().forEach((k, v) -> m.put("link." + k, v));
         }
         protocol.parameters().forEach((k, v) -> m.put("protocol." + k, v));
         return m;
@@ -177,7 +178,8 @@ public final class PluginAvoidance implements Avoidance {
         }
         BeaconExchange.Stats s = medium.stats();
         long sent = started().stream().mapToLong(PluginDrone::radioSent).sum();
-        return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign());
+        return new BeaconStats(sent, s.delivered(), s.lostByModel(), s.malformed(), s.foreign(),
+                medium.channelReport());
     }
 
     /** The test is over: every drone's last callback, then its timers and radio stop. */

@@ -1,0 +1,68 @@
+package org.collisionsim.experiment;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import org.collisionsim.link.LinkModels;
+import org.collisionsim.link.Ns3Program;
+import org.collisionsim.report.RunResult;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.api.parallel.ResourceLock;
+
+/** The thesis' head-on encounter flown over a shared channel, the in-JVM carrier-sense one and ns-3. */
+@ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
+class SharedChannelFlightTest {
+
+    /** The lock of the tests that start ns-3 processes in this JVM (Ns3ProcessTest says why). */
+    private static final String NS3_CHILDREN = "collisionsim-ns3-children";
+
+    private static final String[] FILES = {"summary.json", "summary.txt", "drone-1.csv", "drone-2.csv",
+        "protocol-states.csv"};
+
+    @TempDir
+    Path temp;
+
+    @Test
+    void overTheCarrierSenseChannelTheDronesAvoidEachOther() throws Exception {
+        RunResult r = run("csma", "csma");
+        assertThat(r.outcome()).isEqualTo("completed");
+        assertThat(r.collisions()).isEmpty();
+        assertThat(r.beacons().delivered()).isPositive();
+        assertThat(r.beacons().channel().perDrone()).hasSize(2)
+                .allSatisfy(c -> assertThat(c.received()).isPositive());
+        // the drones start 1.4 km apart and pass within 10 m: delivery falls with the distance
+        assertThat(r.beacons().channel().byDistance().get(0).ratio())
+                .isGreaterThan(r.beacons().channel().byDistance().get(20).ratio());
+        assertThat(temp.resolve("csma").resolve("summary.txt")).content().contains("Channel: ", "Delivery by distance:");
+        assertThat(temp.resolve("csma").resolve("plots").resolve("delivery.png")).isNotEmptyFile();
+    }
+
+    @Tag("ns3")
+    @ResourceLock(NS3_CHILDREN)
+    @Test
+    void overNs3TheRunRepeatsToTheByte() throws Exception {
+        Assumptions.assumeTrue(Ns3Program.installed(), "ns-3 is not installed (" + Ns3Program.PACKAGES + ")");
+        RunResult first = run("ns3", "ns3-a");
+        run("ns3", "ns3-b");
+        assertThat(first.outcome()).isEqualTo("completed");
+        assertThat(first.collisions()).isEmpty();
+        assertThat(first.beacons().channel().perDrone()).hasSize(2)
+                .allSatisfy(c -> assertThat(c.received()).isPositive());
+        assertThat(first.configuration()).containsEntry("link", "ns3").containsEntry("link.loss", "logdistance")
+                .containsEntry("link.txGainDbi", "5");
+        for (String f : FILES) {
+            assertThat(temp.resolve("ns3-b").resolve(f)).as(f).hasSameBinaryContentAs(temp.resolve("ns3-a").resolve(f));
+        }
+    }
+
+    private RunResult run(String link, String name) throws Exception {
+        RunSpec spec = Flights.spec(Flights.scenario("2-head-on"), temp, temp.resolve(name), true,
+                Experiment.CollisionPolicy.STOP);
+        return new Runner().run(new RunSpec(spec.scenario(), spec.backend(), spec.experiment(), spec.sitlBinary(),
+                spec.configDir(), spec.outDir(), spec.protocol(), spec.medium(), LinkModels.parse(link),
+                spec.collisions()), new Flights.Log());
+    }
+}
