@@ -127,7 +127,7 @@ final class BenchCommand implements Runnable {
                         r.emulatorRatio());
             }
             if (r.clock() == ClockMode.SCALED) {
-                line(out, "late events", "at most %.3f s of wall time after their deadline", r.lagWallS());
+                line(out, "late events", "%.3f s at most (wall time after their deadline)", r.lagWallS());
             }
             line(out, "CPU per drone", "%.3f %% of a core (process %.0f %%)", r.cpuPercentPerDrone(),
                     r.processCpuPercent());
