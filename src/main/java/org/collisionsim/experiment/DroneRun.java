@@ -78,7 +78,7 @@ final class DroneRun implements DroneListener {
         if (s.hasPosition()) {
             if (recordTracks) {
                 synchronized (track) {
-                    track.add(new Report(now, s));
+                    track.add(new Report(now, drone.vehicleBootMs(), s));
                 }
             }
             if (testRunning) {
@@ -164,12 +164,13 @@ final class DroneRun implements DroneListener {
             DroneState s = r.state();
             UtmPoint u = utm.toUtm(s.position());
             out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),
-                    u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name()));
+                    u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name(),
+                    r.vehicleMs() < 0 ? Double.NaN : r.vehicleMs() / 1000.0));
         }
         return out;
     }
 
-    /** One position report as it arrived. */
-    private record Report(long nanos, DroneState state) {
+    /** One position report as it arrived, with the vehicle's own time since boot then (-1: none yet). */
+    private record Report(long nanos, long vehicleMs, DroneState state) {
     }
 }

@@ -105,7 +105,7 @@ class EmulatedFlightTest {
 
     private static void assertTrack(Path csv) throws Exception {
         List<String> lines = Files.readAllLines(csv);
-        assertThat(lines.get(0)).isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode");
+        assertThat(lines.get(0)).isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,vehicleTimeS");
         // telemetry at 10 Hz over some 250 s of boot, take-off and flight
         assertThat(lines).hasSizeGreaterThan(500);
         double previous = -1;
