@@ -165,7 +165,7 @@ final class DroneRun implements DroneListener {
             UtmPoint u = utm.toUtm(s.position());
             out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),
                     u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name(),
-                    r.vehicleMs() < 0 ? Double.NaN : r.vehicleMs() / 1000.0));
+                    s.armed(), r.vehicleMs() < 0 ? Double.NaN : r.vehicleMs() / 1000.0));
         }
         return out;
     }

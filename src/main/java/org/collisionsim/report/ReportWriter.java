@@ -58,7 +58,7 @@ public final class ReportWriter {
         IOException first = null;
         for (DroneResult d : result.drones()) {
             first = write(outDir.resolve("drone-" + d.id() + ".csv"), w -> {
-                w.write("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,vehicleTimeS\n");
+                w.write("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS\n");
                 StringBuilder line = new StringBuilder(96);
                 for (TrackSample s : d.track()) {
                     line.setLength(0);
@@ -69,7 +69,8 @@ public final class ReportWriter {
                     FixedPoint.append(line, s.utmEastingM(), 2).append(',');
                     FixedPoint.append(line, s.utmNorthingM(), 2).append(',');
                     FixedPoint.append(line, s.groundSpeedMps(), 2).append(',');
-                    FixedPoint.append(line, s.headingDeg(), 1).append(',').append(s.mode()).append(',');
+                    FixedPoint.append(line, s.headingDeg(), 1).append(',').append(s.mode()).append(',')
+                            .append(s.armed() ? '1' : '0').append(',');
                     if (!Double.isNaN(s.vehicleTimeS())) {
                         FixedPoint.append(line, s.vehicleTimeS(), 3);
                     }

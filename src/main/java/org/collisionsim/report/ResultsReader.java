@@ -38,7 +38,11 @@ public final class ResultsReader {
 
     private static final List<String> COLUMNS = List.of("timeS", "lat", "lon", "relativeAltM", "utmX", "utmY",
             "groundSpeedMps", "headingDeg", "mode");
-    /** Written since the fidelity tool needed SITL's own clock; older folders lack it (their rows read NaN). */
+    /**
+     * Written since the fidelity tool needed SITL's own clock and the disarm; older folders lack them (their rows
+     * read armed and NaN).
+     */
+    private static final String ARMED = "armed";
     private static final String VEHICLE_TIME = "vehicleTimeS";
     private static final String MISSION = " mission";
 
@@ -84,6 +88,7 @@ public final class ResultsReader {
         List<TrackSample> out = new ArrayList<>();
         int[] at = new int[COLUMNS.size()];
         int[] width = new int[1];
+        int[] armed = new int[1];
         int[] vehicleTime = new int[1];
         CsvRows.read(csv, names -> {
             for (int i = 0; i < at.length; i++) {
@@ -94,6 +99,7 @@ public final class ResultsReader {
                 }
             }
             width[0] = names.size();
+            armed[0] = names.indexOf(ARMED);
             vehicleTime[0] = names.indexOf(VEHICLE_TIME);
         }, (lineNo, f) -> {
             if (f.length < width[0]) {
@@ -101,7 +107,7 @@ public final class ResultsReader {
             }
             TrackSample t = new TrackSample(num(f[at[0]]), num(f[at[1]]), num(f[at[2]]), num(f[at[3]]),
                     num(f[at[4]]), num(f[at[5]]), num(f[at[6]]), num(f[at[7]]), f[at[8]],
-                    vehicleTime[0] < 0 || f[vehicleTime[0]].isEmpty() ? Double.NaN : num(f[vehicleTime[0]]));
+                    armed[0] < 0 || !"0".equals(f[armed[0]]), vehicleTime[0] < 0 || f[vehicleTime[0]].isEmpty() ? Double.NaN : num(f[vehicleTime[0]]));
             if (Math.abs(t.latDeg()) > 90 || Math.abs(t.lonDeg()) > 180) {
                 throw new InputException(csv, lineNo, "not a position: " + t.latDeg() + ", " + t.lonDeg());
             }

@@ -105,7 +105,8 @@ class EmulatedFlightTest {
 
     private static void assertTrack(Path csv) throws Exception {
         List<String> lines = Files.readAllLines(csv);
-        assertThat(lines.get(0)).isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,vehicleTimeS");
+        assertThat(lines.get(0))
+                .isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS");
         // telemetry at 10 Hz over some 250 s of boot, take-off and flight
         assertThat(lines).hasSizeGreaterThan(500);
         double previous = -1;
@@ -113,7 +114,7 @@ class EmulatedFlightTest {
         Set<String> modes = new java.util.HashSet<>();
         for (String line : lines.subList(1, lines.size())) {
             String[] f = line.split(",");
-            assertThat(f).as(line).hasSize(9);
+            assertThat(f).as(line).hasSize(11);
             double t = Double.parseDouble(f[0]);
             assertThat(t).as(line).isGreaterThanOrEqualTo(previous);
             previous = t;

@@ -21,7 +21,8 @@ class ResultsFolderTest {
 
     private static RunResult oneDrone() {
         return Results.run("on", "completed", null, List.of(Results.drone(1, 100, Results.states(100, 0, 0, 0),
-                List.of(new TrackSample(1, 39.48, -0.35, 5, 726_000, 4_373_000, 10, 90, "AUTO", 1)))), List.of(), 30);
+                List.of(new TrackSample(1, 39.48, -0.35, 5, 726_000, 4_373_000, 10, 90, "AUTO", true, 1)))),
+                List.of(), 30);
     }
 
     @Test

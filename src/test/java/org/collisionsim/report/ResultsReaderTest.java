@@ -18,10 +18,10 @@ class ResultsReaderTest {
     @TempDir
     Path temp;
 
-    private static final TrackSample A = new TrackSample(1.5, 39.48, -0.35, 5, 726_000, 4_373_000, 10, 90, "AUTO",
+    private static final TrackSample A = new TrackSample(1.5, 39.48, -0.35, 5, 726_000, 4_373_000, 10, 90, "AUTO", true,
             11.5);
     private static final TrackSample B = new TrackSample(2.5, 39.4801, -0.3501, 6, 726_001, 4_373_011, 9.5, 91,
-            "BRAKE", Double.NaN);
+            "BRAKE", false, Double.NaN);
 
     private Path written() throws Exception {
         RunResult r = Results.run("on", "completed", null, List.of(Results.drone(1, 100, Results.states(100, 0, 0,
@@ -54,11 +54,12 @@ class ResultsReaderTest {
     }
 
     @Test
-    void aTrackWrittenBeforeTheVehicleClockColumnReadsNaN() throws Exception {
+    void aTrackWrittenBeforeTheArmedAndVehicleClockColumnsReadsArmedAndNaN() throws Exception {
         Path dir = written();
         Files.writeString(dir.resolve("drone-1.csv"), "timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,"
                 + "headingDeg,mode\n1,39.48,-0.35,5,0,0,0,0,AUTO\n");
-        assertThat(new ResultsReader().read(dir).result().drones().get(0).track().get(0).vehicleTimeS()).isNaN();
+        assertThat(new ResultsReader().read(dir).result().drones().get(0).track().get(0))
+                .satisfies(t -> assertThat(t.vehicleTimeS()).isNaN(), t -> assertThat(t.armed()).isTrue());
     }
 
     @Test
