@@ -32,8 +32,10 @@ import picocli.CommandLine.Spec;
 /** {@code collisionsim bench flight|broker}: load tests, described in docs/performance.md. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'broker' "
-                + "loads the beacon broker with N drones, 'battery' times a battery. See docs/performance.md.",
-        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class, BenchCommand.Battery.class})
+                + "loads the beacon broker with N drones, 'battery' times a battery, 'fidelity' compares the emulator "
+                + "with SITL phase by phase. See docs/performance.md, docs/emulator-fidelity.md.",
+        subcommands = {BenchCommand.Flight.class, BenchCommand.Broker.class, BenchCommand.Battery.class,
+                FidelityCommand.class})
 final class BenchCommand implements Runnable {
 
     @Spec

@@ -1,0 +1,119 @@
+package org.collisionsim.fidelity;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.collisionsim.fidelity.FlightTrack.Point;
+
+/**
+ * Cuts a flown track into {@link FlightPhases}: pure, from the track and the mission alone, so that a SITL run and an
+ * emulator run are cut by the same rules. The rules read speed and altitude only, as the researcher would from the
+ * plots: "at cruise" is 95 % of the cruise speed or more, "stopped" under {@link #STOPPED_MPS}, "on the ground" at
+ * most {@link #TOUCHDOWN_M}.
+ */
+public final class PhaseSplitter {
+
+    /** At cruise from this fraction of the cruise speed: SITL wanders ±1 % about it, and nears it slowly. */
+    static final double AT_CRUISE = 0.95;
+    /** Stopped under this: SITL drifts back at up to 1.6 m/s after a hard stop, so the first dip counts. */
+    static final double STOPPED_MPS = 0.5;
+    /** On the ground at or below this relative altitude (SITL reads −0.01 m there). */
+    static final double TOUCHDOWN_M = 0.1;
+    /** Lifted off above this. */
+    static final double LIFT_OFF_M = 0.2;
+    /** A waypoint has been passed once the track is this much farther from it than at its closest. */
+    static final double PASSED_M = 30;
+
+    private PhaseSplitter() {
+    }
+
+    /**
+     * @param waypoints the mission's positions in the track's frame, {east, north}: the start, then every waypoint
+     *                  in order (the legs run between them)
+     * @param cruiseMps the speed the mission asks for
+     * @throws IllegalArgumentException when the track lacks a phase (never in AUTO, never at cruise, never
+     *                                  disarmed): the message says which
+     */
+    public static FlightPhases split(FlightTrack track, List<double[]> waypoints, double cruiseMps) {
+        List<Point> p = track.points();
+        double atCruise = AT_CRUISE * cruiseMps;
+        int auto = first(p, 0, x -> "AUTO".equals(x.mode()), "never in AUTO");
+        int disarm = first(p, auto, x -> !x.armed(), "never disarmed after AUTO");
+        int cruise = first(p, auto, x -> x.speedMps() >= atCruise, "never at 95 % of " + cruiseMps + " m/s");
+        double cruiseAltM = cruiseAltitude(p, auto, disarm, atCruise);
+
+        int liftOff = auto;
+        while (liftOff > 0 && p.get(liftOff - 1).altM() > LIFT_OFF_M) {
+            liftOff--;
+        }
+        int top = first(p, liftOff, x -> x.altM() >= AT_CRUISE * cruiseAltM, "never climbed to its cruise altitude");
+
+        List<FlightPhases.Turn> turns = new ArrayList<>();
+        List<Double> cruiseS = new ArrayList<>();
+        int legStart = cruise;
+        int searchFrom = cruise;
+        for (int k = 1; k + 1 < waypoints.size(); k++) {
+            double[] wp = waypoints.get(k);
+            int pass = closestApproach(p, searchFrom, disarm, wp);
+            int from = pass;
+            while (from > legStart && p.get(from).speedMps() < atCruise) {
+                from--;
+            }
+            int to = pass;
+            while (to + 1 < disarm && p.get(to).speedMps() < atCruise) {
+                to++;
+            }
+            cruiseS.add(own(p, from) - own(p, legStart));
+            turns.add(new FlightPhases.Turn(own(p, to) - own(p, from), p.get(pass).horizontalDistanceM(wp[0], wp[1])));
+            legStart = to;
+            searchFrom = pass;
+        }
+        int decel = disarm - 1;
+        while (decel > legStart && p.get(decel).speedMps() < atCruise) {
+            decel--;
+        }
+        cruiseS.add(own(p, decel) - own(p, legStart));
+        int stopped = first(p, decel, x -> x.speedMps() < STOPPED_MPS, "never stopped");
+        int touchdown = first(p, stopped, x -> x.altM() <= TOUCHDOWN_M, "never touched down");
+        return new FlightPhases(own(p, top) - own(p, liftOff), own(p, cruise) - own(p, auto), cruiseS, turns,
+                own(p, stopped) - own(p, decel), own(p, touchdown) - own(p, stopped),
+                own(p, disarm) - own(p, touchdown), own(p, disarm) - own(p, auto));
+    }
+
+    /** The median altitude while at cruise speed: the altitude the mission flies at. */
+    private static double cruiseAltitude(List<Point> p, int from, int to, double atCruise) {
+        double[] alts = p.subList(from, to).stream().filter(x -> x.speedMps() >= atCruise)
+                .mapToDouble(Point::altM).toArray();
+        Arrays.sort(alts);
+        return alts[alts.length / 2];
+    }
+
+    /** The report closest to {@code wp} after {@code from}, once the track is {@link #PASSED_M} past it. */
+    private static int closestApproach(List<Point> p, int from, int to, double[] wp) {
+        int best = from;
+        double bestM = Double.MAX_VALUE;
+        for (int i = from; i < to; i++) {
+            double d = p.get(i).horizontalDistanceM(wp[0], wp[1]);
+            if (d < bestM) {
+                bestM = d;
+                best = i;
+            } else if (d > bestM + PASSED_M) {
+                break;
+            }
+        }
+        return best;
+    }
+
+    private static double own(List<Point> p, int i) {
+        return p.get(i).ownS();
+    }
+
+    private static int first(List<Point> p, int from, java.util.function.Predicate<Point> test, String missing) {
+        for (int i = from; i < p.size(); i++) {
+            if (test.test(p.get(i))) {
+                return i;
+            }
+        }
+        throw new IllegalArgumentException(missing);
+    }
+}
