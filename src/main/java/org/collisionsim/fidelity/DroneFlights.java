@@ -23,11 +23,12 @@ public record DroneFlights(Map<Integer, Flight> byId) {
      * One drone.
      *
      * @param waypoints the mission's start and waypoints, {east, north} around the start
+     * @param flightS   its flight time in the run (summary.json)
      */
-    public record Flight(FlightTrack track, List<double[]> waypoints, double cruiseMps) {
+    public record Flight(FlightTrack track, List<double[]> waypoints, double cruiseMps, double flightS) {
 
         public FlightPhases phases() {
-            return PhaseSplitter.split(track, waypoints, cruiseMps);
+            return PhaseSplitter.split(track, waypoints, cruiseMps, flightS);
         }
     }
 
@@ -45,7 +46,8 @@ public record DroneFlights(Map<Integer, Flight> byId) {
             for (MissionItem item : m.waypoints()) {
                 wps.add(FlightTrack.eastNorth(origin, item.position().latDeg(), item.position().lonDeg()));
             }
-            out.put(d.id(), new Flight(FlightTrack.of(d.track(), origin), wps, scenario.speedMps(d.id())));
+            out.put(d.id(), new Flight(FlightTrack.of(d.track(), origin), wps, scenario.speedMps(d.id()),
+                    d.flightTimeS()));
         }
         return new DroneFlights(out);
     }

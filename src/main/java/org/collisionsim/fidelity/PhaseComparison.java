@@ -65,7 +65,7 @@ public record PhaseComparison(List<Row> rows) {
         rows.add(phase("deceleration", reference.decelerationS(), emulator.decelerationS()));
         rows.add(phase("descent", reference.descentS(), emulator.descentS()));
         rows.add(phase("touchdown to disarm", reference.touchdownToDisarmS(), emulator.touchdownToDisarmS()));
-        rows.add(new Row("total, AUTO to disarm", reference.totalS(), emulator.totalS(), "s",
+        rows.add(new Row("total (flight time)", reference.totalS(), emulator.totalS(), "s",
                 TOTAL_FRACTION * reference.totalS()));
         return new PhaseComparison(rows);
     }

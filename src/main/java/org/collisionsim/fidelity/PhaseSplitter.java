@@ -31,16 +31,20 @@ public final class PhaseSplitter {
      * @param waypoints the mission's positions in the track's frame, {east, north}: the start, then every waypoint
      *                  in order (the legs run between them)
      * @param cruiseMps the speed the mission asks for
+     * @param flightS   the run's flight time of this drone (summary.json: from the start of the test to the disarm,
+     *                  on its own clock): where the test started, which 1 Hz HEARTBEATs cannot say to better than a
+     *                  second; NaN to start at the first report in AUTO
      * @throws IllegalArgumentException when the track lacks a phase (never in AUTO, never at cruise, never
      *                                  disarmed): the message says which
      */
-    public static FlightPhases split(FlightTrack track, List<double[]> waypoints, double cruiseMps) {
+    public static FlightPhases split(FlightTrack track, List<double[]> waypoints, double cruiseMps, double flightS) {
         List<Point> p = track.points();
         double atCruise = AT_CRUISE * cruiseMps;
         int auto = first(p, 0, x -> "AUTO".equals(x.mode()), "never in AUTO");
         int disarm = first(p, auto, x -> !x.armed(), "never disarmed after AUTO");
         int cruise = first(p, auto, x -> x.speedMps() >= atCruise, "never at 95 % of " + cruiseMps + " m/s");
         double cruiseAltM = cruiseAltitude(p, auto, disarm, atCruise);
+        double startS = Double.isNaN(flightS) ? own(p, auto) : own(p, disarm) - flightS;
 
         int liftOff = auto;
         while (liftOff > 0 && p.get(liftOff - 1).altM() > LIFT_OFF_M) {
@@ -75,9 +79,9 @@ public final class PhaseSplitter {
         cruiseS.add(own(p, decel) - own(p, legStart));
         int stopped = first(p, decel, x -> x.speedMps() < STOPPED_MPS, "never stopped");
         int touchdown = first(p, stopped, x -> x.altM() <= TOUCHDOWN_M, "never touched down");
-        return new FlightPhases(own(p, top) - own(p, liftOff), own(p, cruise) - own(p, auto), cruiseS, turns,
+        return new FlightPhases(own(p, top) - own(p, liftOff), own(p, cruise) - startS, cruiseS, turns,
                 own(p, stopped) - own(p, decel), own(p, touchdown) - own(p, stopped),
-                own(p, disarm) - own(p, touchdown), own(p, disarm) - own(p, auto));
+                own(p, disarm) - own(p, touchdown), own(p, disarm) - startS);
     }
 
     /** The median altitude while at cruise speed: the altitude the mission flies at. */

@@ -184,7 +184,7 @@ public final class EmulatedCopter {
         if (ground.onGround() && !modes.stepOnGround(now)) {
             return;
         }
-        if (position.step(dt, now, navigator.cruising(), throttle.climbRateMps(now))) {
+        if (position.step(dt, now, throttle.climbRateMps(now))) {
             ground.touchedDown(now);
         }
         navigator.progress(now);

@@ -93,11 +93,11 @@ final class FlightModes implements MissionServer.Autopilot {
     }
 
     @Override
-    public boolean restartAt(int seq) {
+    public boolean restartAt(int seq, long nowNanos) {
         if (mode != FlightMode.AUTO) {
             return false;
         }
-        navigator.startMission(Math.max(1, seq));
+        navigator.startMission(Math.max(1, seq), nowNanos);
         return true;
     }
 
@@ -106,7 +106,7 @@ final class FlightModes implements MissionServer.Autopilot {
      * detector says so. Returns whether the copter is in the air.
      */
     boolean stepOnGround(long nowNanos) {
-        boolean disarmWhenLanded = mode == FlightMode.LAND || navigator.landingFromRtl();
+        boolean disarmWhenLanded = mode == FlightMode.LAND || navigator.disarmsOnLanding();
         LandDetector.OnGround next = ground.step(nowNanos, position.wantsLiftOff(throttle.climbRateMps(nowNanos)),
                 throttle.low(nowNanos), disarmWhenLanded, params.disarmDelayNanos());
         if (next == LandDetector.OnGround.DISARMS) {
@@ -160,10 +160,10 @@ final class FlightModes implements MissionServer.Autopilot {
                     return false;
                 }
                 mode = m;
-                navigator.startMission(Math.max(1, mission.currentSeq()));
+                navigator.startMission(Math.max(1, mission.currentSeq()), nowNanos);
                 return true;
             }
-            case LAND -> navigator.land();
+            case LAND -> navigator.land(nowNanos);
             case RTL -> navigator.returnToLaunch();
             default -> {
                 return false;

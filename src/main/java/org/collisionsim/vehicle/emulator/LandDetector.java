@@ -2,13 +2,18 @@ package org.collisionsim.vehicle.emulator;
 
 /**
  * Whether the copter is on the ground, and when an armed copter on the ground disarms (ArduCopter's land detector
- * and auto-disarm): the detector needs {@link #LAND_DETECT_NANOS} on the ground to call it landed; LAND and RTL's
- * landing then disarm at once, anything else after DISARM_DELAY with the throttle low.
+ * and auto-disarm): the detector needs {@link #LAND_DETECT_NANOS} on the ground to call it landed; LAND, RTL's
+ * landing and a mission's landing then disarm at once, anything else after DISARM_DELAY with the throttle low.
  */
 final class LandDetector {
 
-    /** The land detector needs about a second on the ground to call it landed. */
-    static final long LAND_DETECT_NANOS = 1_000_000_000L;
+    /**
+     * The land detector calls it landed this long after touchdown: 3.5 wants its conditions (throttle at its lower
+     * limit, no climb) held for 1 s, and the throttle takes about half a second to wind down once on the ground. SITL
+     * disarmed 2.3–2.4 s after its altitude read 0.1 m (0.2 s before touchdown at LAND_SPEED), read from 1 Hz
+     * HEARTBEATs (so ±0.5 s), and LAND from a 5 m hover took 12.8 s where the descent alone is some 11 s.
+     */
+    static final long LAND_DETECT_NANOS = 1_500_000_000L;
 
     /** What an armed copter on the ground does in one step. */
     enum OnGround { LIFTS_OFF, WAITS, DISARMS }

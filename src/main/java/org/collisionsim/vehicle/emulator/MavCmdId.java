@@ -14,8 +14,6 @@ final class MavCmdId {
     static final int NAV_LAND = 21;
     static final int NAV_TAKEOFF = 22;
     static final int NAV_SPLINE_WAYPOINT = 82;
-    /** MAV_CMD values above this are not navigation commands. */
-    static final int NAV_LAST = 95;
     static final int DO_SET_MODE = 176;
     static final int DO_CHANGE_SPEED = 178;
     static final int MISSION_START = 300;

@@ -36,7 +36,7 @@ final class MissionServer {
          * MISSION_SET_CURRENT to a valid item: whether the mission is being flown and restarted there (AUTO), in
          * which case the navigator reports MISSION_CURRENT itself.
          */
-        boolean restartAt(int seq);
+        boolean restartAt(int seq, long nowNanos);
     }
 
     /** An upload item that does not come within this is asked for again. */
@@ -159,7 +159,7 @@ final class MissionServer {
             }
         } else if (payload instanceof MissionSetCurrent s) {
             if (forMe(s.targetSystem())) {
-                onSetCurrent(s.seq(), autopilot);
+                onSetCurrent(s.seq(), nowNanos, autopilot);
             }
         }
     }
@@ -251,10 +251,10 @@ final class MissionServer {
                         .x((float) it.latDeg()).y((float) it.lonDeg()).z((float) it.altM()).build());
     }
 
-    private void onSetCurrent(int seq, Autopilot autopilot) {
+    private void onSetCurrent(int seq, long nowNanos, Autopilot autopilot) {
         if (seq >= 0 && seq < items.size()) {
             currentSeq = seq;
-            if (autopilot.restartAt(seq)) {
+            if (autopilot.restartAt(seq, nowNanos)) {
                 return;
             }
         }

@@ -6,8 +6,10 @@ import org.collisionsim.mission.MissionItem;
 /**
  * What the copter is working on and when it is done (ArduCopter's mode_auto / mode_guided / mode_rtl / mode_land
  * logic above the position controller): take-offs, guided go-tos, RTL and LAND, and the mission flown in AUTO, item
- * by item, with MISSION_ITEM_REACHED and MISSION_CURRENT as SITL sends them. Waypoints are passed without stopping
- * at a speed set by the turn that follows (WP_NAV's track corners).
+ * by item, with MISSION_ITEM_REACHED and MISSION_CURRENT as SITL sends them. As in 3.5, a waypoint without a hold
+ * time is "fast": passed at speed, reached when the track's target gets there ({@link WaypointTrack}); the
+ * landing that follows a mission's last waypoint stops the copter as BRAKE does and descends at once, and the copter
+ * disarms as soon as it has landed (3.5's mission end), as in LAND mode.
  */
 final class Navigator {
 
@@ -21,7 +23,7 @@ final class Navigator {
 
     private enum Task {
         NONE, GUIDED_TAKEOFF, GUIDED_GOTO, MISSION_NAV, MISSION_TAKEOFF, MISSION_HOLD, MISSION_LAND_APPROACH,
-        MISSION_LANDING, MISSION_DONE, LAND, RTL_CLIMB, RTL_RETURN, RTL_LAND
+        MISSION_LANDING, MISSION_LANDED, MISSION_DONE, LAND, RTL_CLIMB, RTL_RETURN, RTL_LAND
     }
 
     private final CopterParameters params;
@@ -49,17 +51,12 @@ final class Navigator {
         return lastReachedSeq;
     }
 
-    /** Whether the copter is travelling somewhere (speed capped at WPNAV_SPEED) rather than holding a point. */
-    boolean cruising() {
-        return switch (task) {
-            case GUIDED_GOTO, MISSION_NAV, MISSION_LAND_APPROACH, RTL_RETURN -> true;
-            default -> false;
-        };
-    }
-
-    /** RTL's landing disarms as soon as the copter has landed, as LAND does. */
-    boolean landingFromRtl() {
-        return task == Task.RTL_LAND;
+    /**
+     * Whether the copter disarms as soon as it has landed, as LAND mode does: RTL's landing, and a mission that ended
+     * with its landing (3.5 disarms at the mission's end when on the ground, without DISARM_DELAY).
+     */
+    boolean disarmsOnLanding() {
+        return task == Task.RTL_LAND || task == Task.MISSION_LANDED;
     }
 
     /** A mode without a task of its own (STABILIZE, LOITER, BRAKE, a GUIDED hold). */
@@ -68,18 +65,18 @@ final class Navigator {
     }
 
     void guidedTakeOff(double altM) {
-        position.flyTo(position.eastM(), position.northM(), altM, 0);
+        position.flyTo(position.eastM(), position.northM(), altM, false);
         task = Task.GUIDED_TAKEOFF;
     }
 
     void guidedGoTo(MissionItem item) {
         LocalPoint p = local(item);
-        position.flyTo(p.eastM(), p.northM(), p.upM(), 0);
+        position.flyTo(p.eastM(), p.northM(), p.upM(), false);
         task = Task.GUIDED_GOTO;
     }
 
-    void land() {
-        descendHere(Task.LAND);
+    void land(long nowNanos) {
+        descendHere(Task.LAND, nowNanos);
     }
 
     /** RTL (mode or mission item): stop, climb to RTL_ALT if lower, fly home, land. */
@@ -93,7 +90,7 @@ final class Navigator {
      * Starts the mission at an item: items that are not navigation commands run at once, and the loop stops at the
      * next navigation item (reported with MISSION_CURRENT) or at the end of the mission.
      */
-    void startMission(int seq) {
+    void startMission(int seq, long nowNanos) {
         for (int s = seq; s < mission.size(); s++) {
             mission.setCurrentSeq(s);
             MissionItem item = mission.item(s);
@@ -101,14 +98,14 @@ final class Navigator {
                 case MavCmdId.NAV_WAYPOINT, MavCmdId.NAV_LOITER_TIME, MavCmdId.NAV_LOITER_UNLIM,
                         MavCmdId.NAV_SPLINE_WAYPOINT -> {
                     LocalPoint p = local(item);
-                    position.flyTo(p.eastM(), p.northM(), p.upM(), passSpeedMps(s, p));
+                    position.flyTo(p.eastM(), p.northM(), p.upM(), fast(item));
                     task = Task.MISSION_NAV;
                     mission.sendCurrent();
                     return;
                 }
                 case MavCmdId.NAV_TAKEOFF -> {
                     double altM = Math.max(relativeAltM(item), position.upM());
-                    position.flyTo(position.eastM(), position.northM(), altM, 0);
+                    position.flyTo(position.eastM(), position.northM(), altM, false);
                     task = Task.MISSION_TAKEOFF;
                     mission.sendCurrent();
                     return;
@@ -116,10 +113,10 @@ final class Navigator {
                 case MavCmdId.NAV_LAND -> {
                     if (item.latDeg() != 0 || item.lonDeg() != 0) {
                         LocalPoint p = local(item);
-                        position.flyTo(p.eastM(), p.northM(), position.upM(), 0);
+                        position.flyTo(p.eastM(), p.northM(), position.upM(), false);
                         task = Task.MISSION_LAND_APPROACH;
                     } else {
-                        descendHere(Task.MISSION_LANDING);
+                        descendHere(Task.MISSION_LANDING, nowNanos);
                     }
                     mission.sendCurrent();
                     return;
@@ -150,12 +147,12 @@ final class Navigator {
                 }
             }
             case GUIDED_GOTO -> {
-                if (horizontal <= radius && altitudeReached) {
+                if (position.destinationReached() && altitudeReached) {
                     task = Task.NONE;
                 }
             }
             case MISSION_NAV -> {
-                if (horizontal <= radius && position.altitudeErrorM() < WAYPOINT_ALTITUDE_M) {
+                if (position.destinationReached() && position.altitudeErrorM() < WAYPOINT_ALTITUDE_M) {
                     itemReached(nowNanos);
                 }
             }
@@ -166,23 +163,23 @@ final class Navigator {
             }
             case MISSION_HOLD -> {
                 if (nowNanos >= holdUntilNanos) {
-                    advance();
+                    advance(nowNanos);
                 }
             }
             case MISSION_LAND_APPROACH -> {
                 if (horizontal <= radius) {
-                    descendHere(Task.MISSION_LANDING);
+                    descendHere(Task.MISSION_LANDING, nowNanos);
                 }
             }
             case RTL_CLIMB -> {
                 if (altitudeReached) {
                     task = Task.RTL_RETURN;
-                    position.flyTo(0, 0, position.targetUpM(), 0);
+                    position.flyTo(0, 0, position.targetUpM(), false);
                 }
             }
             case RTL_RETURN -> {
                 if (horizontal <= radius) {
-                    descendHere(Task.RTL_LAND);
+                    descendHere(Task.RTL_LAND, nowNanos);
                 }
             }
             case MISSION_LANDING -> {
@@ -195,8 +192,12 @@ final class Navigator {
         }
     }
 
-    private void descendHere(Task landingTask) {
-        position.holdStoppingPoint(params.stopDecelMps2());
+    /**
+     * 3.5 lands at its loiter stopping point, which from speed stops about as hard as BRAKE (SITL: from 9.8 m/s in
+     * 1.8 s and 10 m), descending at once.
+     */
+    private void descendHere(Task landingTask, long nowNanos) {
+        position.startStop(StopController.BRAKE, nowNanos);
         position.descend();
         task = landingTask;
     }
@@ -216,15 +217,15 @@ final class Navigator {
             position.stopAtTarget();
             holdUntilNanos = nowNanos + (long) (item.param1() * SECOND_NANOS);
         } else if (task == Task.MISSION_LANDING) {
-            task = Task.MISSION_DONE;
+            task = Task.MISSION_LANDED;
         } else {
-            advance();
+            advance(nowNanos);
         }
     }
 
-    private void advance() {
+    private void advance(long nowNanos) {
         if (mission.currentSeq() + 1 < mission.size()) {
-            startMission(mission.currentSeq() + 1);
+            startMission(mission.currentSeq() + 1, nowNanos);
         } else {
             missionDone();
         }
@@ -239,37 +240,9 @@ final class Navigator {
         }
     }
 
-    /**
-     * Speed to pass a waypoint at: full speed when the next leg goes straight on, slower the sharper the turn,
-     * zero when the copter must stop there (hold time, landing, end of mission).
-     */
-    private double passSpeedMps(int seq, LocalPoint target) {
-        MissionItem item = mission.item(seq);
-        if (item.command() != MavCmdId.NAV_WAYPOINT || item.param1() > 0) {
-            return 0;
-        }
-        for (int s = seq + 1; s < mission.size(); s++) {
-            MissionItem next = mission.item(s);
-            if (next.command() == MavCmdId.DO_CHANGE_SPEED || next.command() > MavCmdId.NAV_LAST) {
-                continue;
-            }
-            if (next.command() != MavCmdId.NAV_WAYPOINT) {
-                return 0;
-            }
-            LocalPoint p = local(next);
-            double inE = target.eastM() - position.eastM();
-            double inN = target.northM() - position.northM();
-            double outE = p.eastM() - target.eastM();
-            double outN = p.northM() - target.northM();
-            double inLen = Math.hypot(inE, inN);
-            double outLen = Math.hypot(outE, outN);
-            if (inLen < 1e-3 || outLen < 1e-3) {
-                return 0;
-            }
-            double turn = Math.acos(Math.max(-1, Math.min(1, (inE * outE + inN * outN) / (inLen * outLen))));
-            return params.si(CopterParam.WPNAV_SPEED) * (1 - turn / Math.PI);
-        }
-        return 0;
+    /** 3.5 flies every NAV_WAYPOINT without a hold time as a fast waypoint, the last one before a landing too. */
+    private static boolean fast(MissionItem item) {
+        return item.command() == MavCmdId.NAV_WAYPOINT && item.param1() <= 0;
     }
 
     /** Where an item is in the local frame; latitude/longitude 0 and a relative altitude 0 mean "where I am". */

@@ -2,24 +2,29 @@ package org.collisionsim.vehicle.emulator;
 
 /**
  * The copter's motion (ArduCopter's AC_WPNav and AC_PosControl, with the airframe reduced to a point): where it is,
- * how fast it moves, and how it flies toward what the modes and the navigator ask of it. Horizontally it flies to a
- * target point (passing it at a given speed, or stopping there), follows a LOITER/BRAKE hold point, or lets the
- * velocity decay; vertically it holds an altitude, descends to land, or climbs at the pilot's rate. Positions are in
+ * how fast it moves, and how it flies toward what the modes and the navigator ask of it. Horizontally it flies a
+ * track to a destination ({@link WaypointTrack}: chasing a target point with the square-root controller), holds a
+ * stopping point, follows a LOITER/BRAKE hold point, or lets the velocity decay; vertically it holds an altitude, descends to land, or climbs at the pilot's rate. Positions are in
  * the {@link LocalFrame}. Figures and where they come from: docs/emulator-fidelity.md.
  */
 final class PositionController {
 
-    /** Position gain near a target (1/s): the linear part of ArduPilot's square-root controller. */
-    private static final double POS_KP = 1.0;
-    /** Turns are limited to this lateral acceleration. */
+    /** Position gain near a hold point (1/s): the linear part of ArduPilot's square-root controller. */
+    private static final double POS_KP = WaypointTrack.POS_GAIN_PER_S;
+    /** Turns toward a hold point are limited to this lateral acceleration. */
     private static final double LATERAL_ACCEL_MPS2 = 3.0;
     /**
-     * Navigation speed-up, fitted to SITL 3.5.7: the acceleration ramps up at this jerk to WPNAV_ACCEL, and falls off
-     * as (target − speed)·ACCEL_FALLOFF / WPNAV_SPEED, so 10 m/s is neared exponentially (9.5 m/s about 21 s after
-     * starting from a hover).
+     * How the airframe follows the velocity the square-root controller asks for on a track, fitted to SITL 3.5.7's
+     * speed-up from a hover to 10 m/s (docs/emulator-fidelity.md): it takes this fraction of the change of the asked
+     * velocity at once, and closes the rest of the gap at this rate. SITL's simulated copter (attitude and motor
+     * dynamics the emulator does not have) lags the asked velocity, so the target runs further ahead early on and the
+     * copter nears full speed sooner (9.5 m/s some 20 s after starting, where a copter holding the asked velocity
+     * exactly would take 24 s).
      */
-    private static final double NAV_JERK_MPS3 = 0.36;
-    private static final double NAV_ACCEL_FALLOFF_MPS2 = 1.6;
+    private static final double TRACK_FEED_FORWARD = 0.6;
+    private static final double TRACK_VELOCITY_GAIN_PER_S = 0.15;
+    /** The most a lean of ANGLE_MAX (45°) accelerates the copter horizontally: g·tan 45°. */
+    private static final double MAX_LEAN_ACCEL_MPS2 = 9.8;
     /** SITL keeps flying on for this long after LOITER or BRAKE is commanded before it starts to stop. */
     static final long STOP_LATENCY_NANOS = 200_000_000L;
     /** Above this ground speed the heading follows the track. */
@@ -40,13 +45,16 @@ final class PositionController {
     private double velUp;
     private double headingDeg;
 
+    private final WaypointTrack track = new WaypointTrack();
+    /** Flying {@link #track} (else holding a point, or no horizontal target). */
+    private boolean tracking;
+    /** The velocity the square-root controller asked for at the last step on the track (null: none yet). */
+    private double[] lastAskedVelocity;
     private boolean steerToPoint;
     private Vertical vertical = Vertical.PILOT;
     private double targetEast;
     private double targetNorth;
     private double targetUp;
-    private double passSpeedMps;
-    private double navAccelMps2;
     private double holdDecelMps2;
     /** LOITER/POSHOLD/BRAKE: the stop under way (null: none), the point held, how it still moves, the command. */
     private StopController stop;
@@ -101,8 +109,15 @@ final class PositionController {
         return targetUp;
     }
 
+    /** To the track's destination, or to the point held. */
     double horizontalDistanceToTargetM() {
-        return Math.hypot(targetEast - east, targetNorth - north);
+        return tracking ? Math.hypot(track.destinationEastM() - east, track.destinationNorthM() - north)
+                : Math.hypot(targetEast - east, targetNorth - north);
+    }
+
+    /** Whether the track's destination counts as reached ({@link WaypointTrack#reached}); false when not on one. */
+    boolean destinationReached() {
+        return tracking && track.reached(east, north, params.si(CopterParam.WPNAV_RADIUS));
     }
 
     double altitudeErrorM() {
@@ -111,35 +126,45 @@ final class PositionController {
 
     // ---------------------------------------------------------------- what to fly
 
-    /** Flies to a point, passing it at the given speed (0: stops there); holds its altitude. */
-    void flyTo(double eastM, double northM, double upM, double passMps) {
-        steerToPoint = true;
-        targetEast = eastM;
-        targetNorth = northM;
+    /**
+     * Flies a track to a point at its altitude: from where the last track's target point is when one is being flown
+     * (as AC_WPNav chains waypoints), else from where the copter is.
+     *
+     * @param fast whether the point is passed at speed, counting as reached when the target gets there; else the
+     *             copter stops there
+     */
+    void flyTo(double eastM, double northM, double upM, boolean fast) {
+        double fromEast = tracking ? track.targetEastM() : east;
+        double fromNorth = tracking ? track.targetNorthM() : north;
+        track.start(fromEast, fromNorth, eastM, northM, fast, velEast, velNorth, params.si(CopterParam.WPNAV_SPEED));
+        tracking = true;
+        lastAskedVelocity = null; // 3.5 freezes the feed-forward across a new destination
+        stop = null;
+        steerToPoint = false;
         targetUp = upM;
-        passSpeedMps = passMps;
-        holdDecelMps2 = params.stopDecelMps2();
         vertical = Vertical.ALTITUDE;
     }
 
-    /** Stops at the current target instead of passing it (a hold time or the end of the mission follows). */
+    /** Stops at the track's destination instead of passing it (a hold time or the end of the mission follows). */
     void stopAtTarget() {
-        passSpeedMps = 0;
+        track.stopAtDestination();
     }
 
     /** Holds the point where the copter would stop from its current velocity at the given deceleration. */
     void holdStoppingPoint(double decelMps2) {
         double speed = Math.hypot(velEast, velNorth);
         double k = speed / (2 * decelMps2);
+        tracking = false;
+        stop = null;
         steerToPoint = true;
         targetEast = east + velEast * k;
         targetNorth = north + velNorth * k;
-        passSpeedMps = 0;
         holdDecelMps2 = decelMps2;
     }
 
     /** No horizontal target (STABILIZE, ALT_HOLD): the velocity decays at the given deceleration. */
     void releaseHorizontal(double decelMps2) {
+        tracking = false;
         steerToPoint = false;
         holdDecelMps2 = decelMps2;
     }
@@ -150,6 +175,7 @@ final class PositionController {
      */
     void startStop(StopController kind, long nowNanos) {
         stop = kind;
+        tracking = false;
         stopStartNanos = nowNanos + STOP_LATENCY_NANOS;
         double speed = Math.hypot(velEast, velNorth);
         double k = kind.coasts() && speed > kind.coastSpeedMps() ? kind.coastSpeedMps() / speed : 1;
@@ -191,7 +217,7 @@ final class PositionController {
     void stopMoving() {
         accelEast = 0;
         accelNorth = 0;
-        navAccelMps2 = 0;
+        lastAskedVelocity = null;
         velEast = 0;
         velNorth = 0;
         velUp = 0;
@@ -202,12 +228,11 @@ final class PositionController {
     /**
      * Integrates one step in the air.
      *
-     * @param cruising      whether the copter is travelling (its speed capped at WPNAV_SPEED) rather than holding
      * @param pilotClimbMps the climb rate the throttle stick asks for
      * @return whether the copter touched down in this step
      */
-    boolean step(double dt, long nowNanos, boolean cruising, double pilotClimbMps) {
-        steerHorizontally(dt, nowNanos, cruising);
+    boolean step(double dt, long nowNanos, double pilotClimbMps) {
+        steerHorizontally(dt, nowNanos);
         steerVertically(dt, pilotClimbMps);
         double[] drift = wind.step(dt);
         east += (velEast + drift[0]) * dt;
@@ -225,9 +250,13 @@ final class PositionController {
         return false;
     }
 
-    private void steerHorizontally(double dt, long nowNanos, boolean cruising) {
+    private void steerHorizontally(double dt, long nowNanos) {
         if (stop != null) {
             steerStop(dt, nowNanos);
+            return;
+        }
+        if (tracking) {
+            steerTrack(dt);
             return;
         }
         double accel = params.si(CopterParam.WPNAV_ACCEL);
@@ -243,12 +272,32 @@ final class PositionController {
             applyHorizontal(0, 0, 0, accel, decel, dt);
             return;
         }
-        double maxSpeed = cruising ? params.si(CopterParam.WPNAV_SPEED) : Double.MAX_VALUE;
-        double speed = Math.min(maxSpeed, Math.sqrt(passSpeedMps * passSpeedMps + 2 * decel * d));
-        if (passSpeedMps == 0) {
-            speed = Math.min(speed, POS_KP * d);
-        }
+        double speed = Math.min(Math.sqrt(2 * decel * d), POS_KP * d);
         applyHorizontal(speed, de / d, dn / d, accel, decel, dt);
+    }
+
+    /**
+     * On a track: the target point moves on, the square-root controller asks for a velocity toward it (its distance
+     * capped at the leash, as AC_PosControl does) and the airframe follows that velocity as SITL's does.
+     */
+    private void steerTrack(double dt) {
+        double speedMps = params.si(CopterParam.WPNAV_SPEED);
+        double accelMps2 = params.si(CopterParam.WPNAV_ACCEL);
+        track.advance(east, north, dt, speedMps, accelMps2);
+        double de = track.targetEastM() - east;
+        double dn = track.targetNorthM() - north;
+        double d = Math.hypot(de, dn);
+        double asked = d < 1e-9 ? 0 : WaypointTrack.sqrtControllerMps(Math.min(d, WaypointTrack.leashM(speedMps,
+                accelMps2)), accelMps2);
+        double[] askedVelocity = d < 1e-9 ? new double[] {0, 0} : new double[] {asked * de / d, asked * dn / d};
+        double[] last = lastAskedVelocity == null ? askedVelocity : lastAskedVelocity;
+        double[] accel = limit(TRACK_FEED_FORWARD * (askedVelocity[0] - last[0]) / dt
+                        + TRACK_VELOCITY_GAIN_PER_S * (askedVelocity[0] - velEast),
+                TRACK_FEED_FORWARD * (askedVelocity[1] - last[1]) / dt
+                        + TRACK_VELOCITY_GAIN_PER_S * (askedVelocity[1] - velNorth), MAX_LEAN_ACCEL_MPS2);
+        lastAskedVelocity = askedVelocity;
+        velEast += accel[0] * dt;
+        velNorth += accel[1] * dt;
     }
 
     /** Follows the LOITER/BRAKE hold point ({@link StopController}); until the switch the copter flies on. */
@@ -289,7 +338,7 @@ final class PositionController {
                                  double dt) {
         double speed = Math.hypot(velEast, velNorth);
         if (speed < 0.05) {
-            double s = speed + Math.max(0, speedUp(targetSpeed, speed, accel, dt));
+            double s = speed + Math.max(0, Math.min(accel * dt, targetSpeed - speed));
             velEast = s * dirEast;
             velNorth = s * dirNorth;
             return;
@@ -305,23 +354,9 @@ final class PositionController {
         double ne = ue * cos - un * sin;
         double nn = ue * sin + un * cos;
         double wanted = Math.abs(angle) > Math.PI / 2 ? 0 : targetSpeed;
-        double s = wanted > speed ? speed + speedUp(wanted, speed, accel, dt)
-                : speed + Math.max(-decel * dt, wanted - speed);
-        if (wanted <= speed) {
-            navAccelMps2 = 0;
-        }
+        double s = speed + Math.max(-decel * dt, Math.min(accel * dt, wanted - speed));
         velEast = s * ne;
         velNorth = s * nn;
-    }
-
-    /** Speed gained in one step toward a higher wanted speed (see {@link #NAV_JERK_MPS3}). */
-    private double speedUp(double wanted, double speed, double accel, double dt) {
-        if (wanted <= speed) {
-            return 0;
-        }
-        navAccelMps2 = Math.min(accel, navAccelMps2 + NAV_JERK_MPS3 * dt);
-        double falloff = NAV_ACCEL_FALLOFF_MPS2 * (wanted - speed) / Math.max(params.si(CopterParam.WPNAV_SPEED), wanted);
-        return Math.min(wanted - speed, Math.min(navAccelMps2, falloff) * dt);
     }
 
     private void steerVertically(double dt, double pilotClimbMps) {

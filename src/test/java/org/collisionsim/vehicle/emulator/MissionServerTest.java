@@ -38,7 +38,7 @@ class MissionServerTest {
         }
 
         @Override
-        public boolean restartAt(int seq) {
+        public boolean restartAt(int seq, long nowNanos) {
             restarts.add(seq);
             return flyingMission;
         }

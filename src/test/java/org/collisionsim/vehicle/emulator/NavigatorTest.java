@@ -49,7 +49,7 @@ class NavigatorTest {
     /** Lifts off and starts the mission at item 1. */
     private void start() {
         ground.step(0, true, true, false, 0);
-        navigator.startMission(1);
+        navigator.startMission(1, now);
         sent.addAll(outbox.drain());
     }
 
@@ -57,7 +57,7 @@ class NavigatorTest {
     private double flyUntil(Predicate<Object> sentPayload) {
         long from = now;
         for (; now < 300_000_000_000L; now += STEP_NANOS) {
-            position.step(STEP_NANOS / 1e9, now, navigator.cruising(), 0);
+            position.step(STEP_NANOS / 1e9, now, 0);
             navigator.progress(now);
             List<Object> out = outbox.drain();
             sent.addAll(out);
@@ -108,6 +108,11 @@ class NavigatorTest {
         assertThat(mission.currentSeq()).isEqualTo(2);
         flyUntil(reached(2));
         assertThat(navigator.lastReachedSeq()).isEqualTo(2);
-        assertThat(navigator.cruising()).as("end of mission: holds").isFalse();
+        now += 20_000_000_000L;
+        for (long t = now - 20_000_000_000L; t < now; t += STEP_NANOS) {
+            position.step(STEP_NANOS / 1e9, t, 0);
+            navigator.progress(t);
+        }
+        assertThat(position.groundSpeedMps()).as("end of mission: holds where it stops").isLessThan(0.3);
     }
 }
