@@ -12,7 +12,8 @@ import java.util.List;
  * @param takeOffS          lift-off to 95 % of the cruise altitude
  * @param accelerationS     the start of the test (speed, current waypoint, AUTO) to the first moment at 95 % of
  *                          the cruise speed
- * @param cruiseS           per leg, the time at 95 % of the cruise speed or more (outside turns)
+ * @param cruiseS           per leg, the time at 95 % of the cruise speed or more (outside turns); 0 for a short leg
+ *                          that never gets back to it, whose slow stretch the turns at its two ends share
  * @param turns             per waypoint between legs, in order
  * @param decelerationS     the last moment at 95 % of the cruise speed to the first below {@link
  *                          PhaseSplitter#STOPPED_MPS}

@@ -52,25 +52,34 @@ public final class PhaseSplitter {
         }
         int top = first(p, liftOff, x -> x.altM() >= AT_CRUISE * cruiseAltM, "never climbed to its cruise altitude");
 
+        int[] pass = new int[Math.max(0, waypoints.size() - 2)];
+        int searchFrom = cruise;
+        for (int k = 0; k < pass.length; k++) {
+            pass[k] = closestApproach(p, searchFrom, disarm, waypoints.get(k + 1));
+            searchFrom = pass[k];
+        }
         List<FlightPhases.Turn> turns = new ArrayList<>();
         List<Double> cruiseS = new ArrayList<>();
         int legStart = cruise;
-        int searchFrom = cruise;
-        for (int k = 1; k + 1 < waypoints.size(); k++) {
-            double[] wp = waypoints.get(k);
-            int pass = closestApproach(p, searchFrom, disarm, wp);
-            int from = pass;
+        for (int k = 0; k < pass.length; k++) {
+            int from = pass[k];
             while (from > legStart && p.get(from).speedMps() < atCruise) {
                 from--;
             }
-            int to = pass;
-            while (to + 1 < disarm && p.get(to).speedMps() < atCruise) {
+            // a short leg may never get back to cruise: its slow stretch is shared by the turns at its two ends
+            int limit = k + 1 < pass.length ? pass[k + 1] : disarm - 1;
+            int to = pass[k];
+            while (to < limit && p.get(to).speedMps() < atCruise) {
                 to++;
             }
+            if (to == limit && k + 1 < pass.length) {
+                to = (pass[k] + pass[k + 1]) / 2;
+            }
+            double[] wp = waypoints.get(k + 1);
             cruiseS.add(own(p, from) - own(p, legStart));
-            turns.add(new FlightPhases.Turn(own(p, to) - own(p, from), p.get(pass).horizontalDistanceM(wp[0], wp[1])));
+            turns.add(new FlightPhases.Turn(own(p, to) - own(p, from),
+                    p.get(pass[k]).horizontalDistanceM(wp[0], wp[1])));
             legStart = to;
-            searchFrom = pass;
         }
         int decel = disarm - 1;
         while (decel > legStart && p.get(decel).speedMps() < atCruise) {

@@ -198,7 +198,7 @@ final class Navigator {
      */
     private void descendHere(Task landingTask, long nowNanos) {
         position.startStop(StopController.BRAKE, nowNanos);
-        position.descend();
+        position.descend(nowNanos);
         task = landingTask;
     }
 

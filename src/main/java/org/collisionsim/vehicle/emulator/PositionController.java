@@ -15,18 +15,23 @@ final class PositionController {
     private static final double LATERAL_ACCEL_MPS2 = 3.0;
     /**
      * How the airframe follows the velocity the square-root controller asks for on a track, fitted to SITL 3.5.7's
-     * speed-up from a hover to 10 m/s (docs/emulator-fidelity.md): it takes this fraction of the change of the asked
-     * velocity at once, and closes the rest of the gap at this rate. SITL's simulated copter (attitude and motor
-     * dynamics the emulator does not have) lags the asked velocity, so the target runs further ahead early on and the
-     * copter nears full speed sooner (9.5 m/s some 20 s after starting, where a copter holding the asked velocity
-     * exactly would take 24 s).
+     * speed-ups from a hover at 10 and 5 m/s (docs/emulator-fidelity.md): it takes this fraction of a change of the
+     * asked velocity at once, and closes the rest of the gap at a rate of {@link #TRACK_GAP_CLOSING_MPS2} / WPNAV_SPEED
+     * per second (0.15/s at 10 m/s, 0.3/s at 5 m/s). SITL's simulated copter, with the attitude and motor dynamics the
+     * emulator does not have, lags the asked velocity so; the target then runs further ahead early on and the copter
+     * nears full speed sooner than one holding the asked velocity exactly (9.5 m/s some 20 s after starting, not 24 s).
      */
     private static final double TRACK_FEED_FORWARD = 0.6;
-    private static final double TRACK_VELOCITY_GAIN_PER_S = 0.15;
+    private static final double TRACK_GAP_CLOSING_MPS2 = 1.5;
     /** The most a lean of ANGLE_MAX (45°) accelerates the copter horizontally: g·tan 45°. */
     private static final double MAX_LEAN_ACCEL_MPS2 = 9.8;
     /** SITL keeps flying on for this long after LOITER or BRAKE is commanded before it starts to stop. */
     static final long STOP_LATENCY_NANOS = 200_000_000L;
+    /**
+     * SITL 3.5.7 starts to descend about this long after a landing begins (mission LAND at 10 m/s: 0.5 s into the
+     * stop; LAND from a 5 m hover: 12.8 s to disarmed, some 0.5 s more than the descent and the land detector).
+     */
+    static final long DESCENT_LATENCY_NANOS = 500_000_000L;
     /** Above this ground speed the heading follows the track. */
     private static final double HEADING_FROM_TRACK_MPS = 0.5;
     /** An altitude target above this makes an armed copter on the ground lift off. */
@@ -56,6 +61,7 @@ final class PositionController {
     private double targetNorth;
     private double targetUp;
     private double holdDecelMps2;
+    private long descentStartNanos;
     /** LOITER/POSHOLD/BRAKE: the stop under way (null: none), the point held, how it still moves, the command. */
     private StopController stop;
     private long stopStartNanos;
@@ -197,9 +203,12 @@ final class PositionController {
         targetUp = upM;
     }
 
-    /** LAND: down at WPNAV_SPEED_DN, easing into LAND_SPEED below LAND_ALT_LOW. */
-    void descend() {
+    /**
+     * LAND: down at WPNAV_SPEED_DN, easing into LAND_SPEED below LAND_ALT_LOW, after {@link #DESCENT_LATENCY_NANOS}.
+     */
+    void descend(long nowNanos) {
         vertical = Vertical.DESCEND;
+        descentStartNanos = nowNanos + DESCENT_LATENCY_NANOS;
     }
 
     /** The climb rate follows the throttle stick (LOITER, ALT_HOLD, STABILIZE). */
@@ -233,7 +242,7 @@ final class PositionController {
      */
     boolean step(double dt, long nowNanos, double pilotClimbMps) {
         steerHorizontally(dt, nowNanos);
-        steerVertically(dt, pilotClimbMps);
+        steerVertically(dt, nowNanos, pilotClimbMps);
         double[] drift = wind.step(dt);
         east += (velEast + drift[0]) * dt;
         north += (velNorth + drift[1]) * dt;
@@ -291,10 +300,11 @@ final class PositionController {
                 accelMps2)), accelMps2);
         double[] askedVelocity = d < 1e-9 ? new double[] {0, 0} : new double[] {asked * de / d, asked * dn / d};
         double[] last = lastAskedVelocity == null ? askedVelocity : lastAskedVelocity;
+        double gapGainPerS = TRACK_GAP_CLOSING_MPS2 / speedMps;
         double[] accel = limit(TRACK_FEED_FORWARD * (askedVelocity[0] - last[0]) / dt
-                        + TRACK_VELOCITY_GAIN_PER_S * (askedVelocity[0] - velEast),
+                        + gapGainPerS * (askedVelocity[0] - velEast),
                 TRACK_FEED_FORWARD * (askedVelocity[1] - last[1]) / dt
-                        + TRACK_VELOCITY_GAIN_PER_S * (askedVelocity[1] - velNorth), MAX_LEAN_ACCEL_MPS2);
+                        + gapGainPerS * (askedVelocity[1] - velNorth), MAX_LEAN_ACCEL_MPS2);
         lastAskedVelocity = askedVelocity;
         velEast += accel[0] * dt;
         velNorth += accel[1] * dt;
@@ -359,7 +369,7 @@ final class PositionController {
         velNorth = s * nn;
     }
 
-    private void steerVertically(double dt, double pilotClimbMps) {
+    private void steerVertically(double dt, long nowNanos, double pilotClimbMps) {
         double wanted;
         double accel;
         switch (vertical) {
@@ -375,7 +385,8 @@ final class PositionController {
                 double low = params.si(CopterParam.LAND_ALT_LOW);
                 double landSpeed = params.si(CopterParam.LAND_SPEED);
                 double fast = params.si(CopterParam.WPNAV_SPEED_DN);
-                wanted = up > low ? -Math.max(landSpeed, Math.min(fast, POS_KP * (up - low))) : -landSpeed;
+                wanted = nowNanos < descentStartNanos ? 0
+                        : up > low ? -Math.max(landSpeed, Math.min(fast, POS_KP * (up - low))) : -landSpeed;
             }
             default -> {
                 accel = params.si(CopterParam.PILOT_ACCEL_Z);
