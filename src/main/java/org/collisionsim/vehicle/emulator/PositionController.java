@@ -22,7 +22,7 @@ final class PositionController {
      * nears full speed sooner than one holding the asked velocity exactly (9.5 m/s some 20 s after starting, not 24 s).
      */
     private static final double TRACK_FEED_FORWARD = 0.6;
-    private static final double TRACK_GAP_CLOSING_MPS2 = 1.5;
+    private static final double TRACK_GAP_CLOSING_MPS2 = 1.7;
     /** The most a lean of ANGLE_MAX (45°) accelerates the copter horizontally: g·tan 45°. */
     private static final double MAX_LEAN_ACCEL_MPS2 = 9.8;
     /** SITL keeps flying on for this long after LOITER or BRAKE is commanded before it starts to stop. */
@@ -292,7 +292,7 @@ final class PositionController {
     private void steerTrack(double dt) {
         double speedMps = params.si(CopterParam.WPNAV_SPEED);
         double accelMps2 = params.si(CopterParam.WPNAV_ACCEL);
-        track.advance(east, north, dt, speedMps, accelMps2);
+        track.advance(east, north, velEast, velNorth, dt, speedMps, accelMps2);
         double de = track.targetEastM() - east;
         double dn = track.targetNorthM() - north;
         double d = Math.hypot(de, dn);

@@ -3,8 +3,10 @@ package org.collisionsim.vehicle.emulator;
 /**
  * ArduCopter 3.5's straight-line waypoint navigation (AC_WPNav): a target point runs along the track from the origin
  * to the destination and the copter chases it. The target speeds up at twice WPNAV_ACCEL up to WPNAV_SPEED but may
- * run at most a leash ahead of the copter (less the copter's distance off the track), the leash being the distance
- * AC_PosControl's square-root controller needs to stop from WPNAV_SPEED at WPNAV_ACCEL. A normal waypoint makes the
+ * be at most a leash from the copter (so less far along the track when the copter is off it), the leash being the
+ * distance AC_PosControl's square-root controller needs to stop from WPNAV_SPEED at WPNAV_ACCEL; while the copter
+ * still flies away from the track faster than WPNAV_ACCEL / POS_XY_P (after a turn sharper than about 96°), the
+ * target waits at the track's start, so the copter flies through such a corner. A normal waypoint makes the
  * target slow down on its last v²/4a to stop there (at √(4·a·d)), and counts as reached once the target is there and
  * the copter within WPNAV_RADIUS; a "fast" one (3.5 makes every NAV_WAYPOINT without a hold time fast) counts as
  * reached as soon as the target is there, the copter still a leash behind at full speed: that is why SITL lands some
@@ -57,19 +59,33 @@ final class WaypointTrack {
         fast = false;
     }
 
-    /** Moves the target point on by one step, given where the copter is. */
-    void advance(double east, double north, double dt, double speedMps, double accelMps2) {
+    /** Moves the target point on by one step, given where the copter is and how fast it moves. */
+    void advance(double east, double north, double velEastMps, double velNorthMps, double dt, double speedMps,
+                 double accelMps2) {
         double relEast = east - originEast;
         double relNorth = north - originNorth;
         double covered = relEast * unitEast + relNorth * unitNorth;
         double offTrack = Math.hypot(relEast - covered * unitEast, relNorth - covered * unitNorth);
         double leash = leashM(speedMps, accelMps2);
-        double desiredMax = covered + Math.max(0, leash - offTrack);
+        // the target may be a leash from the copter: along the track, that leaves √(leash² − off-track²)
+        double slack = leash > offTrack ? Math.sqrt(leash * leash - offTrack * offTrack) : 0;
+        double desiredMax = covered + slack;
         boolean atLeash = desiredM >= desiredMax;
-        if (!atLeash) {
-            targetSpeedMps += 2 * accelMps2 * dt;
+        double alongMps = velEastMps * unitEast + velNorthMps * unitNorth;
+        double linearMps = accelMps2 / POS_GAIN_PER_S;
+        if (alongMps < -linearMps) {
+            // still flying away from this track (a turn sharper than about 96°): the target waits at the corner
+            targetSpeedMps = 0;
+        } else {
+            if (!atLeash) {
+                targetSpeedMps += 2 * accelMps2 * dt;
+            }
+            targetSpeedMps = Math.max(0, Math.min(speedMps, targetSpeedMps));
+            if (Math.abs(alongMps) < linearMps) {
+                // nearly stopped along the track: the target keeps within WPNAV_ACCEL / POS_XY_P of the copter's speed
+                targetSpeedMps = Math.max(alongMps - linearMps, Math.min(alongMps + linearMps, targetSpeedMps));
+            }
         }
-        targetSpeedMps = Math.max(0, Math.min(speedMps, targetSpeedMps));
         if (!fast) {
             double left = lengthM - desiredM;
             slowingDown |= left <= speedMps * speedMps / (4 * accelMps2);
