@@ -231,11 +231,14 @@ final class Navigator {
         }
     }
 
-    /** End of mission without a landing: hold where the copter stops. */
+    /**
+     * End of mission without a landing: hold where the copter stops at WPNAV_ACCEL (3.5 loiters at the position
+     * controller's stopping point, about a leash ahead: so near the last waypoint, which was reached a leash short).
+     */
     private void missionDone() {
         task = Task.MISSION_DONE;
         if (!ground.onGround()) {
-            position.holdStoppingPoint(params.stopDecelMps2());
+            position.holdStoppingPoint(params.si(CopterParam.WPNAV_ACCEL));
             position.holdAltitude(position.upM());
         }
     }

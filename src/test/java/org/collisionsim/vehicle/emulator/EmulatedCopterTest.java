@@ -335,7 +335,9 @@ class EmulatedCopterTest {
         assertThat(h.receivedOf(MissionItemReached.class).get(0).seq()).isEqualTo(2);
         assertThat(h.receivedOf(MissionCurrent.class)).last().satisfies(c -> assertThat(c.seq()).isEqualTo(3));
         assertThat(h.advanceUntil(() -> !h.state().armed(), 60)).isPositive();
-        assertThat(Geodesy.horizontalDistanceM(h.state().position(), NORTH_200)).isLessThan(2.5);
+        // as 3.5 does: the last waypoint is "fast", reached a leash (32.5 m at 8 m/s) short, and the landing brakes
+        // there (SITL at 10 m/s landed 43 m short)
+        assertThat(Geodesy.horizontalDistanceM(h.state().position(), NORTH_200)).isBetween(15.0, 35.0);
     }
 
     @Test

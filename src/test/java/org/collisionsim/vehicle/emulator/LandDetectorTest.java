@@ -33,10 +33,10 @@ class LandDetectorTest {
     void afterATouchdownLandDisarmsOnceLandedAndOtherModesAfterTheDelay() {
         LandDetector land = new LandDetector();
         land.touchedDown(0);
-        assertThat(secondsToDisarm(land, 0, true, true, DELAY)).isEqualTo(1.0);
-        LandDetector auto = new LandDetector();
-        auto.touchedDown(0);
-        assertThat(secondsToDisarm(auto, 0, true, false, DELAY)).isEqualTo(11.0);
+        assertThat(secondsToDisarm(land, 0, true, true, DELAY)).isEqualTo(LandDetector.LAND_DETECT_NANOS / 1e9);
+        LandDetector loiter = new LandDetector();
+        loiter.touchedDown(0);
+        assertThat(secondsToDisarm(loiter, 0, true, false, DELAY)).isEqualTo(LandDetector.LAND_DETECT_NANOS / 1e9 + 10);
     }
 
     @Test

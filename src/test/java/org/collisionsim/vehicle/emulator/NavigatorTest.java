@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The navigator flying a mission on the real position controller and mission server (no firmware modes around
- * them): waypoints passed at WP_NAV's corner speed, hold times, DO_ items run on the way, MISSION_CURRENT and
+ * them): fast waypoints reached a leash ahead and corners cut as 3.5's AC_WPNav does, hold times, DO_ items run on the way, MISSION_CURRENT and
  * MISSION_ITEM_REACHED as SITL sends them.
  */
 class NavigatorTest {
@@ -91,17 +91,58 @@ class NavigatorTest {
     }
 
     @Test
-    void aRightAngleTurnIsPassedAtAboutHalfSpeed() {
-        upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 400, 0, 0), waypoint(2, 400, 400, 0)));
+    void aFastWaypointIsReachedWhenTheTargetGetsThereALeashAheadOfTheCopter() {
+        upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 1000, 0, 0), waypoint(2, 1000, 1000, 0)));
         params.setMissionSpeed(10);
-        assertThat(speedWhenReached(1)).isBetween(5.0, 6.5);
+        assertThat(speedWhenReached(1)).isGreaterThan(9.5);
+        // SITL 3.5.7 at 10 m/s: reached 48 m short, the leash being 50.5 m
+        assertThat(1000 - position.northM()).isBetween(40.0, 51.0);
+    }
+
+    @Test
+    void aShallowCornerIsCutAtSpeed() {
+        // SITL 3.5.7 (6-crop-field): turns of 66–85° cut by 11–14 m at 6–8 m/s (76°: 13.8 m, 7.3 m/s); of 106° and
+        // more flown through within 0.3 m (aSharpCornerIsFlownThrough)
+        upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 1000, 0, 0), waypoint(2, 1259, 966, 0)));
+        params.setMissionSpeed(10);
+        double[] shallow = corner(1000, 0);
+        assertThat(shallow[0]).as("corner cut").isBetween(11.0, 16.0);
+        assertThat(shallow[1]).as("slowest").isBetween(6.0, 8.5);
+    }
+
+    @Test
+    void aSharpCornerIsFlownThrough() {
+        upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 1000, 0, 0), waypoint(2, 0, 600, 0)));
+        params.setMissionSpeed(10);
+        double[] sharp = corner(1000, 0);
+        assertThat(sharp[0]).as("corner cut").isLessThan(1.0);
+        assertThat(sharp[1]).as("slowest").isLessThan(1.0);
+    }
+
+    /** Flies from the start to waypoint 2; the closest approach to (north, east) and the slowest speed near it. */
+    private double[] corner(double northM, double eastM) {
+        start();
+        double closest = Double.MAX_VALUE;
+        double slowest = Double.MAX_VALUE;
+        for (; navigator.lastReachedSeq() < 2; now += STEP_NANOS) {
+            position.step(STEP_NANOS / 1e9, now, 0);
+            navigator.progress(now);
+            double d = Math.hypot(position.northM() - northM, position.eastM() - eastM);
+            closest = Math.min(closest, d);
+            if (d < 60) {
+                slowest = Math.min(slowest, position.groundSpeedMps());
+            }
+        }
+        outbox.drain();
+        return new double[] {closest, slowest};
     }
 
     @Test
     void aHoldTimeStopsAtTheWaypointAndWaitsBeforeGoingOn() {
         upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 400, 0, 3), waypoint(2, 800, 0, 0)));
         params.setMissionSpeed(10);
-        assertThat(speedWhenReached(1)).as("slowing to stop, not passing").isLessThan(3.5);
+        // within WPNAV_RADIUS of a waypoint it stops at, still slowing (SITL overshoots a go-to's end by 0.5 m)
+        assertThat(speedWhenReached(1)).as("slowing to stop, not passing").isLessThan(4.5);
         double holdS = flyUntil(m -> m instanceof MissionCurrent c && c.seq() == 2);
         assertThat(holdS).isBetween(2.99, 3.03);
         assertThat(position.groundSpeedMps()).as("stopped by the end of the hold").isLessThan(0.3);
