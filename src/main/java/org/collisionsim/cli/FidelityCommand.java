@@ -19,8 +19,10 @@ import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.vehicle.sitl.SitlBinary;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 /** {@code collisionsim bench fidelity SCENARIO}: the emulator against ArduCopter SITL, phase by phase (issue 19). */
 @Command(name = "fidelity", mixinStandardHelpOptions = true,
@@ -30,6 +32,9 @@ import picocli.CommandLine.Parameters;
                 + "bound (2 % or 1 s, the total 1 %, corner cuts 2 m), 1 when one is not. See "
                 + "docs/emulator-fidelity.md.")
 final class FidelityCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
 
     @Parameters(paramLabel = "SCENARIO", description = "A scenario folder.")
     Path scenarioDir;
@@ -87,8 +92,8 @@ final class FidelityCommand implements Callable<Integer> {
                 "emulator "));
         FidelityReport report = FidelityReport.of(scenario.name(), name, sitlPhases, sitlTracks,
                 DroneFlights.of(scenario, emulated));
-        System.out.println();
-        System.out.print(report.format());
+        spec.commandLine().getOut().print(System.lineSeparator() + report.format());
+        spec.commandLine().getOut().flush();
         return report.within() ? 0 : 1;
     }
 

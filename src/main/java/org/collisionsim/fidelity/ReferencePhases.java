@@ -76,7 +76,7 @@ public final class ReferencePhases {
                         value(p, d + "decelerationS"), value(p, d + "descentS"),
                         value(p, d + "touchdownToDisarmS"), value(p, d + "totalS")));
             } catch (RuntimeException e) {
-                throw new InputException(file, "drone " + d + ": " + e.getMessage());
+                throw new InputException(file, "drone " + d.substring(0, d.length() - 1) + ": " + e.getMessage());
             }
         }
         if (out.isEmpty()) {
