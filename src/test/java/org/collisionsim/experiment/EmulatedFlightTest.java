@@ -21,9 +21,12 @@ import org.junit.jupiter.api.io.TempDir;
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class EmulatedFlightTest {
 
-    /** The emulator flies each 1-perpendicular mission (take-off 5 m, AUTO to disarmed) in about 177 s. */
-    private static final double MIN_FLIGHT_S = 170;
-    private static final double MAX_FLIGHT_S = 190;
+    /**
+     * The emulator flies each 1-perpendicular mission (take-off 5 m, start of the test to disarmed) in about 166 s, as
+     * ArduCopter 3.5.7 SITL does on its own clock (166.2–166.8 s; EmulatorPinnedToSitlTest holds it to 1 %).
+     */
+    private static final double MIN_FLIGHT_S = 160;
+    private static final double MAX_FLIGHT_S = 175;
 
     @TempDir
     Path temp;
