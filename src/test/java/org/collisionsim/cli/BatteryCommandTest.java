@@ -68,7 +68,7 @@ class BatteryCommandTest {
             double expected = with.get("drones").get(i).get("flightTimeS").asDouble()
                     - without.get("drones").get(i).get("flightTimeS").asDouble();
             assertThat(s.get("deltaS").get(id).asDouble()).isCloseTo(expected, within(0.002));
-            assertThat(without.get("drones").get(i).get("flightTimeS").asDouble()).isBetween(170.0, 190.0);
+            assertThat(without.get("drones").get(i).get("flightTimeS").asDouble()).isBetween(160.0, 175.0);
         }
         assertThat(out.resolve("1-perpendicular").resolve("with-avoidance").resolve("summary.json")).exists();
         assertThat(out.resolve("1-perpendicular").resolve("without-avoidance").resolve("summary.json")).exists();

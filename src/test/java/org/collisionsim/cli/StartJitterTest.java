@@ -32,9 +32,9 @@ class StartJitterTest {
         assertThat(Arrays.stream(delays).boxed().toList()).allSatisfy(d -> assertThat(d).isBetween(0.0, 30.0));
         assertThat(Math.abs(delays[0] - delays[1])).as("two independent draws").isGreaterThan(0.01);
         for (int i = 0; i < 2; i++) {
-            // the emulator flies each 1-perpendicular mission in about 177 s from its start
+            // the emulator flies each 1-perpendicular mission in about 166 s from its start (as SITL does)
             assertThat(summary.get("drones").get(i).get("flightTimeS").asDouble() - delays[i])
-                    .as("drone %d after its %.1f s delay", i + 1, delays[i]).isBetween(170.0, 190.0);
+                    .as("drone %d after its %.1f s delay", i + 1, delays[i]).isBetween(160.0, 175.0);
         }
     }
 }

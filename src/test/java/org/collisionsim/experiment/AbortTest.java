@@ -93,7 +93,7 @@ class AbortTest {
         DroneResult d2 = r.drones().get(1);
         assertThat(d1.landed()).isFalse();
         assertThat(d2.landed()).as(log::toString).isTrue();
-        // landed by the abort, before the end of its mission (~177 s)
+        // landed by the abort, before the end of its mission (~166 s)
         assertThat(d2.flightTimeS()).isLessThan(165.0);
         assertThat(backend.emulated(2).state().armed()).isFalse();
         assertThat(backend.emulated(2).state().relativeAltM()).isLessThan(0.5);

@@ -43,7 +43,7 @@ class AvoidanceFlightTest {
         assertThat(d2.emergencyLanded()).isFalse();
         assertThat(d1.risksSolved()).isGreaterThanOrEqualTo(1);
         assertThat(r.beacons().delivered()).isGreaterThan(0);
-        // avoiding costs time: drone 1 flies longer than the ~177 s of the mission alone
+        // avoiding costs time: drone 1 flies longer than the ~166 s of the mission alone
         assertThat(d1.flightTimeS()).isGreaterThan(180.0);
     }
 

@@ -40,8 +40,8 @@ class VehicleClockTest {
 
         assertThat(r.outcome()).as(log::toString).isEqualTo("completed");
         for (DroneResult d : r.drones()) {
-            // the emulator flies 1-perpendicular in about 177 s of its own time (295 s of the run's clock here)
-            assertThat(d.flightTimeS()).as("drone %d", d.id()).isBetween(170.0, 190.0);
+            // the emulator flies 1-perpendicular in about 166 s of its own time (SITL's figure), longer on the run's clock
+            assertThat(d.flightTimeS()).as("drone %d", d.id()).isBetween(160.0, 175.0);
             assertThat(d.stateTimesS().get("NORMAL")).isCloseTo(d.flightTimeS(), within(0.01));
         }
         String rates = r.configuration().get("vehicleClockRateDuringTest");
