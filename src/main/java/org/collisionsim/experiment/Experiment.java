@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -12,14 +13,13 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.SplittableRandom;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.ScheduledFuture;
 import java.util.function.Function;
 import java.util.function.Predicate;
 import java.util.function.Supplier;
 import java.util.stream.Collectors;
 import org.collisionsim.avoidance.CollisionCheck;
+import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.GeoPoint;
@@ -32,6 +32,7 @@ import org.collisionsim.mavlink.MavController;
 import org.collisionsim.mission.Mission;
 import org.collisionsim.mission.MissionItem;
 import org.collisionsim.mission.Scenario;
+import org.collisionsim.protocol.DroneStats;
 import org.collisionsim.report.CollisionRecord;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.ProtocolStates;
@@ -52,8 +53,6 @@ public final class Experiment {
     private static final double TAKE_OFF_DONE = 0.95;
     /** A vehicle clock this far from the simulation clock makes the reported times wrong enough to say so. */
     private static final double CLOCK_RATE_TOLERANCE = 0.03;
-    /** On wall time the experiment thread wakes at least this often to check deadlines and dead vehicles. */
-    private static final long WAKE_MS = 100;
 
     /** How often each drone's protocol state is sampled for protocol-states.csv (the replay's colours). */
     private static final Duration STATE_SAMPLE = Duration.ofMillis(200);
@@ -66,6 +65,7 @@ public final class Experiment {
 
     private final Scenario scenario;
     private final ExperimentConfig config;
+    private final EventLoop loop;
     private final SimClock clock;
     private final SimScheduler scheduler;
     private final VehicleBackend backend;
@@ -78,19 +78,18 @@ public final class Experiment {
     private final RunControl control;
     private final Utm utm;
 
-    private final Object notifier = new Object();
-    private final List<DroneRun> runs = new ArrayList<>();
-    private final List<CollisionRecord> collisions = new CopyOnWriteArrayList<>();
-    /** Guarded by itself: sampled on the scheduler's thread, read once the run is over. */
+    private final Fleet fleet = new Fleet();
+    private final List<CollisionRecord> collisions = new ArrayList<>();
     private final ProtocolStates states = new ProtocolStates();
     /** Pairs already reported: a pair that stays close is one collision, not one per check. */
-    private final Set<List<Integer>> collided = ConcurrentHashMap.newKeySet();
+    private final Set<List<Integer>> collided = new HashSet<>();
+    /** What went wrong without ending the run, in order: the results carry it (summary.json, summary.txt). */
+    private final List<String> warnings = new ArrayList<>();
     private volatile Phase phase = Phase.CONFIGURING;
     private volatile long testStartNanos = -1;
     private List<Long> startDelays;
 
-    public Experiment(Scenario scenario, ExperimentConfig config, SimClock clock, SimScheduler scheduler,
-                      VehicleBackend backend, MavController controller, Avoidance avoidance,
+    public Experiment(Scenario scenario, ExperimentConfig config, EventLoop loop, VehicleBackend backend, MavController controller, Avoidance avoidance,
                       CollisionCheck collisionCheck, Duration collisionCheckPeriod,
                       CollisionPolicy collisionPolicy, ExperimentListener listener, RunControl control) {
         if (config.drones() < 1 || config.drones() > scenario.droneCount()) {
@@ -98,8 +97,9 @@ public final class Experiment {
         }
         this.scenario = scenario;
         this.config = config;
-        this.clock = clock;
-        this.scheduler = scheduler;
+        this.loop = loop;
+        this.clock = loop;
+        this.scheduler = loop;
         this.backend = backend;
         this.controller = controller;
         this.avoidance = avoidance;
@@ -109,6 +109,7 @@ public final class Experiment {
         this.listener = listener;
         this.control = control;
         this.utm = Utm.containing(scenario.mission(1).start());
+        loop.onFailure(this::warn);
     }
 
     public Phase phase() {
@@ -137,15 +138,15 @@ public final class Experiment {
             }
             enter(Phase.STARTING);
             startVehicles();
-            awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.online() && r.drone.state().gpsReady());
+            awaitAll("a usable GPS fix", config.bootTimeout(), r -> r.drone.telemetry().online() && r.drone.state().gpsReady());
             startAvoidance();
             event("every drone has a GPS fix; setting up missions");
-            awaitCommands("setup", r -> r.drone.setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
+            awaitCommands("setup", r -> r.drone.mission().setup(upload(r.mission), ExperimentConfig.HUGE_BATTERY_MAH));
             enter(Phase.READY_TO_FLY);
             awaitPermission(Phase.READY_TO_FLY);
 
             enter(Phase.TAKING_OFF);
-            awaitCommands("take-off", r -> r.drone.takeOffSequence(r.mission.takeOffAltitudeM()));
+            awaitCommands("take-off", r -> r.drone.action().takeOffSequence(r.mission.takeOffAltitudeM()));
             awaitAll("take-off altitude", config.takeOffTimeout(),
                     r -> r.drone.state().relativeAltM() >= TAKE_OFF_DONE * r.mission.takeOffAltitudeM());
             enter(Phase.READY_TO_BEGIN);
@@ -153,11 +154,11 @@ public final class Experiment {
 
             enter(Phase.TEST_IN_PROGRESS);
             testStartNanos = clock.nanos();
-            runs.forEach(r -> r.testStarted(testStartNanos));
+            fleet.forEach(r -> r.testStarted(testStartNanos));
             collisionTask = scheduler.every(collisionCheckPeriod, this::checkCollisions);
             stateTask = scheduler.every(STATE_SAMPLE, this::sampleStates);
-            awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.startMission(r.speedMps, 1)));
-            runs.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
+            awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.action().startMission(r.speedMps, 1)));
+            fleet.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
             // Only now: a protocol's stop must not race the start orders in the drone's queue (LOITER before
             // AUTO would leave it flying its mission while its protocol believes it holds still).
             avoidance.testStarted(testStartNanos);
@@ -223,7 +224,7 @@ public final class Experiment {
     private void emitSnapshot() {
         long now = clock.nanos();
         List<DroneSnapshot> drones = new ArrayList<>();
-        for (DroneRun r : List.copyOf(runs)) {
+        for (DroneNode r : fleet.stream().toList()) {
             DroneState s = r.drone.state();
             GeoPoint p = s.hasPosition() ? s.position().withAltM(s.relativeAltM()) : null;
             drones.add(new DroneSnapshot(r.id, p, s.groundSpeedMps(), -s.velocityDownMps(), s.headingDeg(),
@@ -238,33 +239,25 @@ public final class Experiment {
 
     /** Each drone's protocol state over the test, sampled as the desktop's map shows it (protocol-states.csv). */
     public Map<Integer, List<ProtocolStates.Change>> protocolStates() {
-        synchronized (states) {
-            return states.changes();
-        }
+        return states.changes();
     }
 
     private void sampleStates() {
         long now = clock.nanos();
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             if (!r.landed()) {
                 String state = avoidance.view(r.id, now).state();
-                synchronized (states) {
-                    states.observe(r.id, now / 1e9, state);
-                }
+                states.observe(r.id, now / 1e9, state);
             }
         }
     }
 
     private void startAvoidance() throws RunAbort {
         try {
-            avoidance.start(drones());
+            avoidance.start(fleet);
         } catch (UncheckedIOException e) {
             throw new RunAbort("the protocol did not start: " + e.getCause().getMessage());
         }
-    }
-
-    private List<Drone> drones() {
-        return runs.stream().map(r -> r.drone).toList();
     }
 
     private void startVehicles() throws RunAbort {
@@ -277,14 +270,14 @@ public final class Experiment {
                 v.close();
                 throw new RunAbort("drone " + id + " did not start: " + e.getMessage());
             } catch (RuntimeException e) {
-                v.close(); // not in runs yet: nobody else would
+                v.close(); // not in the fleet yet: nobody else would
                 throw e;
             }
             Drone d = controller.attach(id, v.endpoint());
-            DroneRun run = new DroneRun(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
-                    listener, notifier);
-            d.addListener(run);
-            runs.add(run);
+            DroneNode run = new DroneNode(id, m, scenario.speedMps(id), v, d, clock, utm, config.recordTracks(),
+                    listener);
+            d.telemetry().addListener(run);
+            fleet.add(run);
         }
         event(config.drones() + " " + backend.name() + " vehicles started");
     }
@@ -302,7 +295,7 @@ public final class Experiment {
      * Gives an order once this drone's start delay has passed (at once without start jitter). The delays are
      * drawn in drone id order from their own stream of the run's seed.
      */
-    private CompletableFuture<CommandResult> afterStartDelay(DroneRun r,
+    private CompletableFuture<CommandResult> afterStartDelay(DroneNode r,
             Supplier<CompletableFuture<CommandResult>> order) {
         long delayNanos = startDelaysNanos().get(r.id - 1);
         if (delayNanos == 0) {
@@ -332,13 +325,13 @@ public final class Experiment {
     }
 
     /** Sends one order to every drone at once and waits for all of them; any failure aborts. */
-    private void awaitCommands(String what, Function<DroneRun, CompletableFuture<CommandResult>> order)
+    private void awaitCommands(String what, Function<DroneNode, CompletableFuture<CommandResult>> order)
             throws RunAbort {
-        Map<DroneRun, CompletableFuture<CommandResult>> pending = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        Map<DroneNode, CompletableFuture<CommandResult>> pending = new LinkedHashMap<>();
+        for (DroneNode r : fleet) {
             pending.put(r, order.apply(r));
         }
-        for (Map.Entry<DroneRun, CompletableFuture<CommandResult>> e : pending.entrySet()) {
+        for (Map.Entry<DroneNode, CompletableFuture<CommandResult>> e : pending.entrySet()) {
             CommandResult result = waitFor(e.getValue());
             if (!result.ok()) {
                 throw new RunAbort("drone " + e.getKey().id + " " + what + " failed: " + result);
@@ -348,7 +341,6 @@ public final class Experiment {
 
     /** Waits for an order's result; the controller's own timeouts end it. */
     private CommandResult waitFor(CompletableFuture<CommandResult> f) throws RunAbort {
-        f.whenComplete((r, t) -> nudge());
         while (!f.isDone()) {
             checkVehiclesAlive();
             pause();
@@ -356,11 +348,11 @@ public final class Experiment {
         return f.exceptionally(t -> CommandResult.FAILED).join();
     }
 
-    private void awaitAll(String what, Duration timeout, Predicate<DroneRun> done) throws RunAbort {
+    private void awaitAll(String what, Duration timeout, Predicate<DroneNode> done) throws RunAbort {
         long deadline = clock.nanos() + timeout.toNanos();
         while (true) {
             checkVehiclesAlive();
-            List<DroneRun> waiting = runs.stream().filter(done.negate()).toList();
+            List<DroneNode> waiting = fleet.stream().filter(done.negate()).toList();
             if (waiting.isEmpty()) {
                 return;
             }
@@ -374,13 +366,13 @@ public final class Experiment {
 
     private void awaitLandings() throws RunAbort {
         long deadline = testStartNanos + config.testTimeout().toNanos();
-        while (!runs.stream().allMatch(DroneRun::landed)) {
+        while (!fleet.stream().allMatch(DroneNode::landed)) {
             checkVehiclesAlive();
             long now = clock.nanos();
             if (now > deadline) {
                 throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
             }
-            for (DroneRun r : runs) {
+            for (DroneNode r : fleet) {
                 if (r.landed() && !r.finishedMission() && !avoidance.emergencyLanded(r.id)) {
                     throw new RunAbort("drone " + r.id + " landed after waypoint " + r.waypointsReached() + " of "
                             + r.lastMissionSeq + ", before the end of its mission");
@@ -404,7 +396,7 @@ public final class Experiment {
 
     private void checkCollisions() {
         Map<Integer, UtmPoint> positions = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             DroneState s = r.drone.state();
             if (s.hasPosition() && !r.landed()) {
                 positions.put(r.id, utm.toUtm(s.position().withAltM(s.relativeAltM())));
@@ -420,9 +412,6 @@ public final class Experiment {
                         record.droneA(), record.droneB(), record.distanceM()));
             }
         }
-        if (!found.isEmpty()) {
-            nudge();
-        }
     }
 
     /**
@@ -431,23 +420,19 @@ public final class Experiment {
      * HEARTBEAT. Once LAND is confirmed (from a HEARTBEAT) the reported armed state is current.
      */
     private void landEveryone() {
-        Map<DroneRun, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
-        for (DroneRun r : runs) {
+        Map<DroneNode, CompletableFuture<CommandResult>> orders = new LinkedHashMap<>();
+        for (DroneNode r : fleet) {
             if (!r.vehicle.died().isDone()) {
-                orders.put(r, r.drone.land().exceptionally(t -> CommandResult.FAILED));
+                orders.put(r, r.drone.action().land().exceptionally(t -> CommandResult.FAILED));
             }
         }
         // a drone that did not confirm LAND (silent, refusing) is not waited for: its armed flag is stale
-        Predicate<DroneRun> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
+        Predicate<DroneNode> landing = r -> r.drone.state().armed() && !r.vehicle.died().isDone()
                 && orders.get(r).getNow(CommandResult.FAILED).ok();
         long deadline = clock.nanos() + Duration.ofSeconds(90).toNanos();
-        try {
-            while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
-                    || orders.keySet().stream().anyMatch(landing))) {
-                pause();
-            }
-        } catch (RunAbort interrupted) {
-            event("stopped waiting for the landings: " + interrupted.getMessage());
+        while (clock.nanos() < deadline && (orders.values().stream().anyMatch(f -> !f.isDone())
+                || orders.keySet().stream().anyMatch(landing))) {
+            pause();
         }
     }
 
@@ -457,10 +442,10 @@ public final class Experiment {
      * share one time line.
      */
     private void reportSlowVehicles() {
-        for (DroneRun r : runs) {
-            double rate = r.drone.vehicleClockRate();
+        for (DroneNode r : fleet) {
+            double rate = r.drone.telemetry().vehicleClockRate();
             if (Math.abs(rate - 1) > CLOCK_RATE_TOLERANCE) {
-                event(String.format(Locale.ROOT, "warning: drone %d ran at %.2f of the simulation clock "
+                warn(String.format(Locale.ROOT, "drone %d ran at %.2f of the simulation clock "
                         + "(speed-up %.1f asked, about %.1f delivered): %s", r.id, rate, config.speedup(),
                         rate * config.speedup(), backend.ownClock()
                                 ? "its times are read from its own clock, but the drones no longer shared one "
@@ -475,7 +460,11 @@ public final class Experiment {
         if (stop.isPresent()) {
             throw new RunAbort(stop.get(), true);
         }
-        for (DroneRun r : runs) {
+        String fatal = avoidance.fatal();
+        if (fatal != null) {
+            throw new RunAbort(fatal);
+        }
+        for (DroneNode r : fleet) {
             CompletableFuture<String> died = r.vehicle.died();
             if (died.isDone()) {
                 throw new RunAbort("drone " + r.id + " died: " + died.getNow("unknown reason"));
@@ -486,20 +475,16 @@ public final class Experiment {
         }
     }
 
-    /** Lets time pass until something may have changed: the next instant on virtual time, a nudge or a wake-up. */
-    private void pause() throws RunAbort {
-        try {
-            scheduler.idle(notifier, WAKE_MS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new RunAbort("interrupted");
-        }
+    /** Lets the next instant's events run (paced: no earlier than their wall deadline). */
+    private void pause() {
+        scheduler.idle();
     }
 
-    private void nudge() {
-        synchronized (notifier) {
-            notifier.notifyAll();
-        }
+    /** Something went wrong that the run survives: said at once, and kept in the results. */
+    void warn(String text) {
+        String line = String.format(Locale.ROOT, "%.1f s: %s", clock.seconds(), text);
+        warnings.add(line);
+        event("warning: " + text);
     }
 
     private void enter(Phase next) {
@@ -520,10 +505,11 @@ public final class Experiment {
         List<DroneResult> drones = new ArrayList<>();
         double testEnd = 0;
         Map<Integer, Double> ownClock = new LinkedHashMap<>(); // vehicle seconds per simulated second, by id
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             long end = r.landed() ? r.landedNanos() : now;
             double flight = testStartNanos < 0 ? 0 : testTimeS(end);
-            Map<String, Double> states = testStartNanos < 0 ? Map.of() : avoidance.stateTimesS(r.id, end);
+            DroneStats stats = testStartNanos < 0 ? DroneStats.NONE : avoidance.stats(r.id, end);
+            Map<String, Double> states = stats.stateTimesS();
             double own = backend.ownClock() ? r.vehicleFlightS() : Double.NaN;
             if (!Double.isNaN(own) && flight > 0) {
                 // the vehicle's own clock measured the flight; the states share it out as on the simulation clock
@@ -536,8 +522,9 @@ public final class Experiment {
             }
             testEnd = Math.max(testEnd, flight);
             drones.add(new DroneResult(r.id, r.speedMps, flight, r.landed(), r.waypointsReached(), states,
-                    avoidance.risksSolved(r.id), avoidance.emergencyLanded(r.id), r.track(),
-                    avoidance.counters(r.id, end), avoidance.failure(r.id), r.drone.resends()));
+                    (int) (long) stats.counters().getOrDefault(DroneStats.RISKS_SOLVED, 0L),
+                    avoidance.emergencyLanded(r.id), r.track(), stats.counters(), avoidance.failure(r.id),
+                    r.drone.resends()));
         }
         List<CollisionRecord> reported = collisions.stream().map(c -> new CollisionRecord(c.droneA(), c.droneB(),
                 c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0), c.distanceM())).toList();
@@ -554,7 +541,7 @@ public final class Experiment {
                 config.virtual() ? Double.NaN : config.speedup(), config.seed(),
                 outcome.label(), abortReason, testEnd, drones, reported,
                 collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM).orElse(Double.NaN),
-                avoidance.beaconStats(), configuration);
+                avoidance.beaconStats(), configuration, warnings, loop.isPaced() ? loop.pacing() : null);
     }
 
     private Map<String, String> describe() {
@@ -572,7 +559,7 @@ public final class Experiment {
     }
 
     private void shutDown() {
-        for (DroneRun r : runs) {
+        for (DroneNode r : fleet) {
             controller.detach(r.drone); // first, so that the vehicle going away is no lost link
             r.vehicle.close();
         }

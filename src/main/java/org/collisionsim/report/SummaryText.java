@@ -19,6 +19,9 @@ public final class SummaryText {
         sb.append(line("test duration", minSec(r.testDurationS())));
         sb.append(line("minimum separation",
                 Double.isNaN(r.minSeparationM()) ? "n/a" : String.format(Locale.ROOT, "%.1f m", r.minSeparationM())));
+        if (r.pacing() != null) {
+            sb.append(line("pacing", r.pacing().describe()));
+        }
         sb.append('\n');
         for (DroneResult d : r.drones()) {
             sb.append(String.format(Locale.ROOT, "Drone %d (%.1f m/s): flight time %s%s, %d waypoints reached%n",
@@ -51,6 +54,10 @@ public final class SummaryText {
             sb.append(String.format(Locale.ROOT, "Beacons: %d sent, %d delivered, %d lost by the link model, "
                     + "%d malformed, %d foreign%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed(),
                     b.foreign()));
+        }
+        if (!r.warnings().isEmpty()) {
+            sb.append("\nWarnings\n");
+            r.warnings().forEach(w -> sb.append("    ").append(w).append('\n'));
         }
         sb.append("\nConfiguration\n");
         r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));

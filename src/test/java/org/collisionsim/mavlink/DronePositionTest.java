@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 class DronePositionTest {
 
     private final ManualClock clock = new ManualClock();
-    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { });
+    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), frame -> { }, false, w -> { });
     private final MavCodec vehicle = new MavCodec(1, 1, MavCodec.Version.V1);
 
     private void receive(Object payload) {
@@ -37,6 +37,6 @@ class DronePositionTest {
         receive(GlobalPositionInt.builder().timeBootMs(10_000).lat(1).lon(1).build());
         clock.advance(Duration.ofSeconds(20));
         receive(GlobalPositionInt.builder().timeBootMs(20_000).lat(1).lon(1).build());
-        assertThat(drone.vehicleClockRate()).isEqualTo(0.5);
+        assertThat(drone.telemetry().vehicleClockRate()).isEqualTo(0.5);
     }
 }

@@ -28,7 +28,7 @@ class LandCancelsCompositesTest {
 
     private final ManualClock clock = new ManualClock();
     private final List<byte[]> sent = new ArrayList<>();
-    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), sent::add);
+    private final Drone drone = new Drone(1, clock, MavControllerConfig.defaults(), sent::add, false, w -> { });
     private final MavCodec vehicle = new MavCodec(1, 1, MavCodec.Version.V2);
     private final MavCodec reader = new MavCodec(1, 1, MavCodec.Version.V2);
 
@@ -59,12 +59,12 @@ class LandCancelsCompositesTest {
     void aLandOrderedDuringTheStartSequenceStopsItsRemainingSteps() {
         heartbeat();
         drainSent();
-        CompletableFuture<CommandResult> start = drone.startMission(10, 1);
+        CompletableFuture<CommandResult> start = drone.action().startMission(10, 1);
         heartbeat(); // orders go out as packets arrive
         assertThat(drainSent()).anySatisfy(p -> assertThat(p).isInstanceOfSatisfying(CommandLong.class,
                 c -> assertThat(c.command().entry()).isEqualTo(MavCmd.MAV_CMD_DO_CHANGE_SPEED)));
 
-        drone.land();
+        drone.action().land();
         heartbeat();
         ack(MavCmd.MAV_CMD_DO_CHANGE_SPEED);
         heartbeat();

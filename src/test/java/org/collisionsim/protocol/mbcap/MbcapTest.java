@@ -62,11 +62,11 @@ class MbcapTest {
         assertThat(p.parameters()).containsEntry("beacon.horizonMs", "10000").containsEntry("safe.distanceM", "6")
                 .containsEntry("risk.reactionTimeMs", "2000").containsEntry("beacon.periodMs", "200");
         Path file = temp.resolve("mbcap.properties");
-        Files.writeString(file, "broker.port = 0\nrisk.decelerationMps2 = 0\n");
+        Files.writeString(file, "risk.decelerationMps2 = 0\n");
         try {
             f.configure(file);
         } catch (InputException e) {
-            assertThat(e.getMessage()).isEqualTo(file + ":2: risk.decelerationMps2: must be [0.1, 20], got 0");
+            assertThat(e.getMessage()).isEqualTo(file + ":1: risk.decelerationMps2: must be [0.1, 20], got 0");
             return;
         }
         throw new AssertionError("a zero deceleration was accepted");

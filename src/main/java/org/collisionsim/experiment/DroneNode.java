@@ -15,11 +15,12 @@ import org.collisionsim.report.TrackSample;
 import org.collisionsim.vehicle.Vehicle;
 
 /**
- * One drone during a run: its vehicle, its controller handle, and what the experiment watches about it (waypoints
- * reached, progress, landing, track). Telemetry callbacks arrive on the MAVLink I/O thread; the experiment thread
- * reads the volatile fields.
+ * One drone of a run, and everything it is made of: its vehicle, its MAVLink {@link Drone} (connection, telemetry,
+ * actions, mission transfer), its protocol context and radio once the protocol starts, and what the experiment
+ * watches about it (waypoints reached, progress, landing, track). Everything runs on the run's event loop:
+ * telemetry callbacks and the experiment's checks alike.
  */
-final class DroneRun implements DroneListener {
+final class DroneNode implements DroneListener {
 
     /** Moving less than this is no progress. */
     private static final double PROGRESS_M = 1.0;
@@ -31,28 +32,29 @@ final class DroneRun implements DroneListener {
     final Drone drone;
     /** seq of the last item uploaded before the appended LAND. */
     final int lastMissionSeq;
+    /** The protocol on this drone (its context, radio, timers, orders); null until the protocol starts. */
+    PluginDrone protocol;
 
     private final SimClock clock;
     private final Utm utm;
     private final boolean recordTracks;
     private final ExperimentListener listener;
-    private final Object notifier;
-    /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection on the MAVLink I/O thread. */
+    /** Raw reports, turned into TrackSamples (UTM) by {@link #track()}: no projection per position report. */
     private final List<Report> track = new ArrayList<>();
 
-    private volatile boolean testRunning;
-    private volatile int waypointsReached;
-    private volatile long progressNanos;
-    private volatile long landedNanos = -1;
+    private boolean testRunning;
+    private int waypointsReached;
+    private long progressNanos;
+    private long landedNanos = -1;
     /** The vehicle's own boot time (ms) at the start of the test and at its landing, -1 until known. */
-    private volatile long testStartVehicleMs = -1;
-    private volatile long landedVehicleMs = -1;
+    private long testStartVehicleMs = -1;
+    private long landedVehicleMs = -1;
     /** The drone flew its mission to the appended LAND (MISSION_CURRENT reached it). */
-    private volatile boolean reachedLand;
+    private boolean reachedLand;
     private GeoPoint progressPoint;
 
-    DroneRun(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
-             boolean recordTracks, ExperimentListener listener, Object notifier) {
+    DroneNode(int id, Mission mission, double speedMps, Vehicle vehicle, Drone drone, SimClock clock, Utm utm,
+             boolean recordTracks, ExperimentListener listener) {
         this.id = id;
         this.mission = mission;
         this.speedMps = speedMps;
@@ -63,12 +65,11 @@ final class DroneRun implements DroneListener {
         this.utm = utm;
         this.recordTracks = recordTracks;
         this.listener = listener;
-        this.notifier = notifier;
     }
 
     void testStarted(long nowNanos) {
         progressNanos = nowNanos;
-        testStartVehicleMs = drone.vehicleBootMs();
+        testStartVehicleMs = drone.telemetry().vehicleBootMs();
         testRunning = true;
     }
 
@@ -77,9 +78,7 @@ final class DroneRun implements DroneListener {
         long now = clock.nanos();
         if (s.hasPosition()) {
             if (recordTracks) {
-                synchronized (track) {
-                    track.add(new Report(now, drone.vehicleBootMs(), s));
-                }
+                track.add(new Report(now, drone.telemetry().vehicleBootMs(), s));
             }
             if (testRunning) {
                 GeoPoint p = s.position().withAltM(s.relativeAltM());
@@ -94,11 +93,8 @@ final class DroneRun implements DroneListener {
         }
         if (testRunning && !s.armed() && landedNanos < 0) {
             landedNanos = now;
-            landedVehicleMs = drone.vehicleBootMs();
+            landedVehicleMs = drone.telemetry().vehicleBootMs();
             listener.event("drone " + id + " landed and disarmed", now / 1e9);
-        }
-        synchronized (notifier) {
-            notifier.notifyAll();
         }
     }
 
@@ -150,17 +146,13 @@ final class DroneRun implements DroneListener {
      * it has not landed), or NaN without its boot times.
      */
     double vehicleFlightS() {
-        long end = landedVehicleMs >= 0 ? landedVehicleMs : drone.vehicleBootMs();
+        long end = landedVehicleMs >= 0 ? landedVehicleMs : drone.telemetry().vehicleBootMs();
         return testStartVehicleMs < 0 || end < 0 ? Double.NaN : (end - testStartVehicleMs) / 1000.0;
     }
 
     List<TrackSample> track() {
-        List<Report> reports;
-        synchronized (track) {
-            reports = List.copyOf(track);
-        }
-        List<TrackSample> out = new ArrayList<>(reports.size());
-        for (Report r : reports) {
+        List<TrackSample> out = new ArrayList<>(track.size());
+        for (Report r : track) {
             DroneState s = r.state();
             UtmPoint u = utm.toUtm(s.position());
             out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),
