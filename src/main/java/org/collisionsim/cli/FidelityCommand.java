@@ -78,10 +78,15 @@ final class FidelityCommand implements Callable<Integer> {
             sitlPhases = ReferencePhases.read(reference);
             name = "recorded";
         } else {
-            DroneFlights sitl = DroneFlights.of(scenario, sitlResults != null
-                    ? new ResultsReader().read(sitlResults).result() : flySitl(scenario, dir.resolve("sitl")));
+            RunResult sitlRun = sitlResults != null ? new ResultsReader().read(sitlResults).result()
+                    : flySitl(scenario, dir.resolve("sitl"));
+            if (!scenario.name().equals(sitlRun.scenario())) {
+                throw new InputException(sitlResults, "a run of " + sitlRun.scenario() + ", not of "
+                        + scenario.name());
+            }
+            DroneFlights sitl = DroneFlights.of(scenario, sitlRun);
             sitlTracks = sitl.byId();
-            sitlPhases = sitl.phases();
+            sitlPhases = phases("SITL's run", sitl);
             name = "SITL";
             if (record != null) {
                 ReferencePhases.write(record, commandLine(scenario), sitlPhases);
@@ -90,11 +95,21 @@ final class FidelityCommand implements Callable<Integer> {
         RunResult emulated = new FidelityRun(EmulatedBackend.NAME, ClockMode.VIRTUAL, 1, null,
                 FlightOptions.configDir()).fly(scenario, dir.resolve("emulator"), new ConsoleProgress(System.out,
                 "emulator "));
-        FidelityReport report = FidelityReport.of(scenario.name(), name, sitlPhases, sitlTracks,
-                DroneFlights.of(scenario, emulated));
+        DroneFlights emulator = DroneFlights.of(scenario, emulated);
+        phases("the emulator's run", emulator);
+        FidelityReport report = FidelityReport.of(scenario.name(), name, sitlPhases, sitlTracks, emulator);
         spec.commandLine().getOut().print(System.lineSeparator() + report.format());
         spec.commandLine().getOut().flush();
         return report.within() ? 0 : 1;
+    }
+
+    /** A run that lacks a phase (aborted, or a drone that never got to cruise) is one line, not a trace. */
+    private static Map<Integer, FlightPhases> phases(String run, DroneFlights flights) throws InputException {
+        try {
+            return flights.phases();
+        } catch (IllegalArgumentException e) {
+            throw new InputException(run + " cannot be cut into phases: " + e.getMessage());
+        }
     }
 
     private RunResult flySitl(Scenario scenario, Path dir) throws Exception {

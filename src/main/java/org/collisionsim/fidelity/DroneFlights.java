@@ -52,10 +52,20 @@ public record DroneFlights(Map<Integer, Flight> byId) {
         return new DroneFlights(out);
     }
 
-    /** Each drone's phases. */
+    /**
+     * Each drone's phases.
+     *
+     * @throws IllegalArgumentException naming the drone whose track lacks a phase ({@link PhaseSplitter#split})
+     */
     public Map<Integer, FlightPhases> phases() {
         Map<Integer, FlightPhases> out = new TreeMap<>();
-        byId.forEach((id, f) -> out.put(id, f.phases()));
+        byId.forEach((id, f) -> {
+            try {
+                out.put(id, f.phases());
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException("drone " + id + ": " + e.getMessage(), e);
+            }
+        });
         return out;
     }
 }

@@ -24,7 +24,11 @@ public record FidelityReport(String scenario, String reference, List<Drone> dron
         drones = List.copyOf(drones);
     }
 
-    /** Compares the drones that both sides flew; {@code referenceTracks} may be empty (recorded phases only). */
+    /**
+     * Compares the drones that both sides flew; {@code referenceTracks} may be empty (recorded phases only).
+     *
+     * @throws IllegalArgumentException naming the emulated drone whose track lacks a phase
+     */
     public static FidelityReport of(String scenario, String reference, Map<Integer, FlightPhases> referencePhases,
                                     Map<Integer, DroneFlights.Flight> referenceTracks, DroneFlights emulator) {
         List<Drone> drones = emulator.byId().entrySet().stream()
