@@ -107,7 +107,8 @@ public final class ResultsReader {
             }
             TrackSample t = new TrackSample(num(f[at[0]]), num(f[at[1]]), num(f[at[2]]), num(f[at[3]]),
                     num(f[at[4]]), num(f[at[5]]), num(f[at[6]]), num(f[at[7]]), f[at[8]],
-                    armed[0] < 0 || !"0".equals(f[armed[0]]), vehicleTime[0] < 0 || f[vehicleTime[0]].isEmpty() ? Double.NaN : num(f[vehicleTime[0]]));
+                    armed[0] < 0 || !"0".equals(f[armed[0]]),
+                    vehicleTime[0] < 0 || f[vehicleTime[0]].isEmpty() ? Double.NaN : num(f[vehicleTime[0]]));
             if (Math.abs(t.latDeg()) > 90 || Math.abs(t.lonDeg()) > 180) {
                 throw new InputException(csv, lineNo, "not a position: " + t.latDeg() + ", " + t.lonDeg());
             }

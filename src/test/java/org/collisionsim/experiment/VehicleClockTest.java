@@ -41,7 +41,7 @@ class VehicleClockTest {
 
         assertThat(r.outcome()).as(log::toString).isEqualTo("completed");
         for (DroneResult d : r.drones()) {
-            // the emulator flies 1-perpendicular in about 166 s of its own time (SITL's figure), longer on the run's clock
+            // the emulator flies 1-perpendicular in about 166 s of its own time (SITL's), longer on the run's clock
             assertThat(d.flightTimeS()).as("drone %d", d.id()).isBetween(160.0, 175.0);
             assertThat(d.stateTimesS().get("NORMAL")).isCloseTo(d.flightTimeS(), within(0.01));
         }

@@ -27,7 +27,8 @@ class ReportWriterTest {
     private static RunResult twoDrones() {
         TrackSample a = new TrackSample(1.23456, 39.480022916, -0.349832986, 5.004, 726_000.456, 4_373_000.123, 9.996,
                 95.04, "AUTO", true, 41.2345);
-        TrackSample b = new TrackSample(1.33333, 39.48, -0.34, 4.0, 726_001, 4_373_001, 10, 95, "LAND", false, Double.NaN);
+        TrackSample b = new TrackSample(1.33333, 39.48, -0.34, 4.0, 726_001, 4_373_001, 10, 95, "LAND", false,
+                Double.NaN);
         return Results.run("on", "completed", null, List.of(
                         Results.drone(1, 208.12345, Results.states(179, 10, 9, 10.12345), List.of(a, b)),
                         Results.drone(2, 170, Results.states(146, 0, 0, 0, 24), List.of())),
@@ -167,8 +168,8 @@ class ReportWriterTest {
                 "timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS",
                 "1.235,39.48002292,-0.34983299,5.00,726000.46,4373000.12,10.00,95.0,AUTO,1,41.235",
                 "1.333,39.48000000,-0.34000000,4.00,726001.00,4373001.00,10.00,95.0,LAND,0,");
-        assertThat(Files.readAllLines(out.resolve("drone-2.csv")))
-                .containsExactly("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS");
+        assertThat(Files.readAllLines(out.resolve("drone-2.csv"))).containsExactly(
+                "timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS");
     }
 
     @Test

@@ -4,8 +4,9 @@ package org.collisionsim.vehicle.emulator;
  * The copter's motion (ArduCopter's AC_WPNav and AC_PosControl, with the airframe reduced to a point): where it is,
  * how fast it moves, and how it flies toward what the modes and the navigator ask of it. Horizontally it flies a
  * track to a destination ({@link WaypointTrack}: chasing a target point with the square-root controller), holds a
- * stopping point, follows a LOITER/BRAKE hold point, or lets the velocity decay; vertically it holds an altitude, descends to land, or climbs at the pilot's rate. Positions are in
- * the {@link LocalFrame}. Figures and where they come from: docs/emulator-fidelity.md.
+ * stopping point, follows a LOITER/BRAKE hold point, or lets the velocity decay; vertically it holds an altitude,
+ * descends to land, or climbs at the pilot's rate. Positions are in the {@link LocalFrame}. Figures and where they
+ * come from: docs/emulator-fidelity.md.
  */
 final class PositionController {
 
@@ -17,7 +18,7 @@ final class PositionController {
      * How the airframe follows the velocity the square-root controller asks for on a track, fitted to SITL 3.5.7's
      * speed-ups from a hover at 10 and 5 m/s (docs/emulator-fidelity.md): it takes this fraction of a change of the
      * asked velocity at once, and closes the rest of the gap at a rate of {@link #TRACK_GAP_CLOSING_MPS2} / WPNAV_SPEED
-     * per second (0.15/s at 10 m/s, 0.3/s at 5 m/s). SITL's simulated copter, with the attitude and motor dynamics the
+     * per second (0.17/s at 10 m/s, 0.34/s at 5 m/s). SITL's simulated copter, with the attitude and motor dynamics the
      * emulator does not have, lags the asked velocity so; the target then runs further ahead early on and the copter
      * nears full speed sooner than one holding the asked velocity exactly (9.5 m/s some 20 s after starting, not 24 s).
      */

@@ -7,8 +7,8 @@ package org.collisionsim.vehicle.emulator;
  * distance AC_PosControl's square-root controller needs to stop from WPNAV_SPEED at WPNAV_ACCEL; while the copter
  * still flies away from the track faster than WPNAV_ACCEL / POS_XY_P (after a turn sharper than about 96°), the
  * target waits at the track's start, so the copter flies through such a corner. A normal waypoint makes the
- * target slow down on its last v²/4a to stop there (at √(4·a·d)), and counts as reached once the target is there and
- * the copter within WPNAV_RADIUS; a "fast" one (3.5 makes every NAV_WAYPOINT without a hold time fast) counts as
+ * target slow down on its last v²/4a to stop there (at √(4·a·d)), and counts as reached once the target is there
+ * and the copter within WPNAV_RADIUS; a "fast" one (3.5 makes every NAV_WAYPOINT without a hold time fast) counts as
  * reached as soon as the target is there, the copter still a leash behind at full speed: that is why SITL lands some
  * 50 m short of a mission's last waypoint when LAND follows, and why it cuts corners.
  *

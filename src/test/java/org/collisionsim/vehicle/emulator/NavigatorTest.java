@@ -15,8 +15,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The navigator flying a mission on the real position controller and mission server (no firmware modes around
- * them): fast waypoints reached a leash ahead and corners cut as 3.5's AC_WPNav does, hold times, DO_ items run on the way, MISSION_CURRENT and
- * MISSION_ITEM_REACHED as SITL sends them.
+ * them): fast waypoints reached a leash ahead and corners cut as 3.5's AC_WPNav does, hold times, DO_ items run on
+ * the way, MISSION_CURRENT and MISSION_ITEM_REACHED as SITL sends them.
  */
 class NavigatorTest {
 
@@ -101,8 +101,8 @@ class NavigatorTest {
 
     @Test
     void aShallowCornerIsCutAtSpeed() {
-        // SITL 3.5.7 (6-crop-field): turns of 66–85° cut by 11–14 m at 6–8 m/s (76°: 13.8 m, 7.3 m/s); of 106° and
-        // more flown through within 0.3 m (aSharpCornerIsFlownThrough)
+        // SITL 3.5.7 (6-crop-field): turns of 66–85° cut by 11–14 m at 6–8 m/s (76°: 13.8 m, 7.3 m/s); of 106°
+        // and more flown through within 0.3 m (aSharpCornerIsFlownThrough)
         upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 1000, 0, 0), waypoint(2, 1259, 966, 0)));
         params.setMissionSpeed(10);
         double[] shallow = corner(1000, 0);
