@@ -15,6 +15,7 @@ import org.collisionsim.mission.Scenario;
 import org.collisionsim.mission.ScenarioLoader;
 import org.collisionsim.report.ResultsReader;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.Wind;
 import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.collisionsim.vehicle.sitl.SitlBackend;
 import org.collisionsim.vehicle.sitl.SitlBinary;
@@ -58,6 +59,11 @@ final class FidelityCommand implements Callable<Integer> {
     @Option(names = "--record", paramLabel = "FILE", description = "Write SITL's phases to FILE, for --reference.")
     Path record;
 
+    @Option(names = "--wind", paramLabel = "SPEED,DIR[,TURB]",
+            description = "The same wind on both (m/s, from DIR degrees; SITL's SIM_WIND_*), for a run flown here; "
+                    + "a --sitl-results folder must have been flown in it. Default: calm.")
+    String wind;
+
     @Option(names = "--out", paramLabel = "DIR",
             description = "Where the runs' results go, in emulator/ and sitl/ (default results/fidelity-<scenario>-"
                     + "<time>/).")
@@ -93,7 +99,7 @@ final class FidelityCommand implements Callable<Integer> {
             }
         }
         RunResult emulated = new FidelityRun(EmulatedBackend.NAME, ClockMode.VIRTUAL, 1, null,
-                FlightOptions.configDir()).fly(scenario, dir.resolve("emulator"), new ConsoleProgress(System.out,
+                FlightOptions.configDir(), wind()).fly(scenario, dir.resolve("emulator"), new ConsoleProgress(System.out,
                 "emulator "));
         DroneFlights emulator = DroneFlights.of(scenario, emulated);
         phases("the emulator's run", emulator);
@@ -115,13 +121,18 @@ final class FidelityCommand implements Callable<Integer> {
     private RunResult flySitl(Scenario scenario, Path dir) throws Exception {
         Path binary = SitlBinary.resolve(sitlBin, System.getenv());
         double s = OptionRanges.positive("--speedup", speedup, OptionRanges.MAX_SPEEDUP);
-        return new FidelityRun(SitlBackend.NAME, ClockMode.SCALED, s, binary, FlightOptions.configDir())
+        return new FidelityRun(SitlBackend.NAME, ClockMode.SCALED, s, binary, FlightOptions.configDir(), wind())
                 .fly(scenario, dir, new ConsoleProgress(System.out, "sitl "));
+    }
+
+    private Wind wind() throws InputException {
+        return wind == null ? Wind.CALM : Wind.parse("--wind", wind);
     }
 
     /** What made a --record file, written into it: the scenario and SITL's pace. */
     private String commandLine(Scenario scenario) {
         return "collisionsim bench fidelity " + scenario.folder() + " --speedup " + speedup
+                + (wind != null ? " --wind " + wind : "")
                 + (sitlResults != null ? " --sitl-results " + sitlResults : "") + " --record " + record.getFileName();
     }
 }

@@ -2,6 +2,7 @@ package org.collisionsim.fidelity;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.time.Duration;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.clock.ClockMode;
 import org.collisionsim.experiment.Experiment;
@@ -14,6 +15,7 @@ import org.collisionsim.link.Unrestricted;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.mission.Scenario;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.Wind;
 
 /**
  * How the fidelity tool flies a scenario: without a protocol, so nothing but the autopilot shapes the flight; every
@@ -25,8 +27,10 @@ import org.collisionsim.report.RunResult;
  * @param speedup    on the scaled clock, simulated seconds per wall second
  * @param sitlBinary the arducopter binary (sitl only, else null)
  * @param configDir  config/ (the SITL defaults file both sides share)
+ * @param wind       the same wind on both sides (SITL: SIM_WIND_*), or {@link Wind#CALM}
  */
-public record FidelityRun(String backend, ClockMode clock, double speedup, Path sitlBinary, Path configDir) {
+public record FidelityRun(String backend, ClockMode clock, double speedup, Path sitlBinary, Path configDir,
+                          Wind wind) {
 
     static final double MIN_ALTITUDE_M = 5;
     static final long SEED = 1;
@@ -34,7 +38,7 @@ public record FidelityRun(String backend, ClockMode clock, double speedup, Path 
     public RunResult fly(Scenario scenario, Path outDir, ExperimentListener listener)
             throws InputException, IOException {
         ExperimentConfig config = ExperimentConfig.defaults(scenario.droneCount(), speedup, MIN_ALTITUDE_M, SEED)
-                .withClock(clock);
+                .withClock(clock).withDisturbances(Duration.ZERO, wind);
         RunSpec spec = new RunSpec(scenario, backend, config, sitlBinary, configDir, outDir,
                 ProtocolCatalog.builtIn().configure("none", null), MediumConfig.defaults(), new Unrestricted(),
                 Experiment.CollisionPolicy.RECORD);

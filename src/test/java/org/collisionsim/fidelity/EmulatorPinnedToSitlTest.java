@@ -9,6 +9,7 @@ import org.collisionsim.experiment.ExperimentListener;
 import org.collisionsim.mission.Scenario;
 import org.collisionsim.mission.ScenarioLoader;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.vehicle.Wind;
 import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -29,8 +30,8 @@ class EmulatorPinnedToSitlTest {
     @Test
     void scenarioOneFliesWithinTheBoundsOfSitlPhaseByPhase() throws Exception {
         Scenario scenario = new ScenarioLoader().load(Path.of("missions", "thesis", "1-perpendicular"), 5, null);
-        RunResult run = new FidelityRun(EmulatedBackend.NAME, ClockMode.VIRTUAL, 1, null, Path.of("config"))
-                .fly(scenario, temp, ExperimentListener.SILENT);
+        RunResult run = new FidelityRun(EmulatedBackend.NAME, ClockMode.VIRTUAL, 1, null, Path.of("config"),
+                Wind.CALM).fly(scenario, temp, ExperimentListener.SILENT);
         Map<Integer, FlightPhases> sitl = ReferencePhases.read(RECORDED);
 
         FidelityReport report = FidelityReport.of(scenario.name(), "SITL", sitl, Map.of(),
