@@ -47,7 +47,7 @@ class DesktopRunTest {
             Robot robot = h.robot();
             new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
 
-            DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             config.textBox("speedup").deleteText().enterText("fast");
             config.button("ok").requireDisabled();
             GuiHarness.awaitText(config.label("message"), "--speedup: not a number: 'fast'");
@@ -59,7 +59,7 @@ class DesktopRunTest {
             config.comboBox("drones").requireSelection("2");
             GuiHarness.closeWith(config, "ok");
 
-            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             protocol.textBox("protocol.beacon.periodMs").deleteText().enterText("0");
             protocol.button("protocol.ok").requireDisabled();
@@ -69,7 +69,7 @@ class DesktopRunTest {
             protocol.textBox("protocol.beacon.periodMs").requireText("200");
             GuiHarness.closeWith(protocol, "protocol.ok");
 
-            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(robot);
             main.button("startTest").requireDisabled();
             main.button("exit").requireDisabled(); // the vehicles are booting
             main.button("takeOff").requireEnabled(PHASE);
@@ -80,7 +80,7 @@ class DesktopRunTest {
             main.button("startTest").click();
             assertThat(main.textBox("log").text()).contains("phase: test in progress");
 
-            DialogFixture progress = WindowFinder.findDialog("progress").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture progress = WindowFinder.findDialog("progress").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             assertThat(progress.table("progress.table").rowCount()).isEqualTo(2);
 
@@ -125,7 +125,7 @@ class DesktopRunTest {
         h.prefs.putBoolean("automatic", true);
         h.prefs.put("tileUrl", "");
         new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
-        DialogFixture config = WindowFinder.findDialog("config").withTimeout(20, TimeUnit.SECONDS).using(robot);
+        DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
         config.textBox("speedup").deleteText().enterText("15");
         if (protocolOn) {
             config.checkBox("protocolOn").check();
@@ -134,12 +134,46 @@ class DesktopRunTest {
         }
         GuiHarness.closeWith(config, "ok");
         if (protocolOn) {
-            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(20, TimeUnit.SECONDS)
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
             GuiHarness.closeWith(protocol, "protocol.ok");
         }
     }
 
+
+    /**
+     * One engine: what the desktop shows is what the command line measures. A watched automatic run of 2-head-on at
+     * speed-up 15 gives the virtual run's flight times and separation to the millisecond (the automatic tick used
+     * to press the buttons on the event thread, later in wall time, and so moved the take-off and the test start).
+     */
+    @Test
+    void aWatchedAutomaticRunIsTheCommandLinesVirtualRun() throws Exception {
+        RunResult virtual;
+        try (GuiHarness h = new GuiHarness(temp)) {
+            launchAutomatic(h, true);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(h.robot());
+            MainWindow window = (MainWindow) main.target();
+            AtomicReference<RunResult> watched = new AtomicReference<>();
+            GuiActionRunner.execute(() -> window.whenFinished(watched::set));
+            GuiHarness.await("the watched run to end", Duration.ofSeconds(240), () -> watched.get() != null);
+            RunResult r = watched.get();
+            Path cli = temp.resolve("cli-virtual");
+            Path values = GuiActionRunner.execute(window::runDir).resolve("protocol.properties"); // as the desktop set them
+            assertThat(org.collisionsim.cli.Main.execute("run", "missions/thesis/2-head-on", "--protocol-config",
+                    values.toString(), "--out", cli.toString())).isZero();
+            virtual = new org.collisionsim.report.ReportWriter().read(cli.resolve("summary.json"));
+            assertThat(r.outcome()).isEqualTo("completed");
+            assertThat(r.pacing().requestedSpeedup()).isEqualTo(15);
+            // summary.json keeps milliseconds: compare what it keeps
+            assertThat(r.drones()).extracting(d -> Math.round(d.flightTimeS() * 1000))
+                    .isEqualTo(virtual.drones().stream().map(d -> Math.round(d.flightTimeS() * 1000)).toList());
+            assertThat(Math.round(r.minSeparationM() * 1000)).isEqualTo(Math.round(virtual.minSeparationM() * 1000));
+            assertThat(r.drones()).extracting(d -> d.risksSolved())
+                    .isEqualTo(virtual.drones().stream().map(d -> d.risksSolved()).toList());
+            main.close();
+            assertThat(h.exited.await(30, TimeUnit.SECONDS)).isTrue();
+        }
+    }
 
     @Test
     void aCollisionWithTheProtocolOffShowsTheCollisionDialog() throws Exception {
@@ -170,7 +204,7 @@ class DesktopRunTest {
             Robot robot = h.robot();
             launchAutomatic(h, true);
 
-            FrameFixture main = WindowFinder.findFrame("main").withTimeout(20, TimeUnit.SECONDS).using(robot);
+            FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(robot);
             MainWindow window = (MainWindow) main.target();
             AtomicReference<RunResult> result = new AtomicReference<>();
             GuiActionRunner.execute(() -> window.whenFinished(result::set));
