@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.util.function.Supplier;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.geo.UtmPoint;
+import org.collisionsim.link.ChannelReport;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.protocol.Radio;
 
@@ -31,4 +32,9 @@ interface RadioMedium {
 
     /** What the link model decided so far. */
     BeaconExchange.Stats stats();
+
+    /** What a {@link org.collisionsim.link.SharedChannel} did; {@link ChannelReport#NONE} for a per-beacon link. */
+    default ChannelReport channelReport() {
+        return ChannelReport.NONE;
+    }
 }
