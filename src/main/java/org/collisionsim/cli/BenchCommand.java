@@ -30,12 +30,14 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code collisionsim bench flight|battery}: load tests, described in docs/performance.md. */
+/** {@code collisionsim bench flight|battery|link|fidelity}: load tests and the fidelity tool. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Load tests: 'flight' flies N emulated drones through a run without avoidance, 'battery' "
                 + "times a battery (docs/performance.md); 'link' measures a link model's delivery against distance and "
-                + "under contention (docs/link.md).",
-        subcommands = {BenchCommand.Flight.class, BenchCommand.Battery.class, BenchCommand.Link.class})
+                + "under contention (docs/link.md); 'fidelity' compares the emulator with SITL phase by phase "
+                + "(docs/emulator-fidelity.md).",
+        subcommands = {BenchCommand.Flight.class, BenchCommand.Battery.class, BenchCommand.Link.class,
+                FidelityCommand.class})
 final class BenchCommand implements Runnable {
 
     @Spec

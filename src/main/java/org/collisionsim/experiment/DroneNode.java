@@ -81,7 +81,7 @@ final class DroneNode implements DroneListener {
         long now = clock.nanos();
         if (s.hasPosition()) {
             if (recordTracks) {
-                track.add(new Report(now, s));
+                track.add(new Report(now, drone.telemetry().vehicleBootMs(), s));
             }
             if (testRunning) {
                 GeoPoint p = s.position().withAltM(s.relativeAltM());
@@ -180,12 +180,13 @@ final class DroneNode implements DroneListener {
             DroneState s = r.state();
             UtmPoint u = utm.toUtm(s.position());
             out.add(new TrackSample(r.nanos() / 1e9, s.position().latDeg(), s.position().lonDeg(), s.relativeAltM(),
-                    u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name()));
+                    u.eastingM(), u.northingM(), s.groundSpeedMps(), s.headingDeg(), s.mode().name(),
+                    s.armed(), r.vehicleMs() < 0 ? Double.NaN : r.vehicleMs() / 1000.0));
         }
         return out;
     }
 
-    /** One position report as it arrived. */
-    private record Report(long nanos, DroneState state) {
+    /** One position report as it arrived, with the vehicle's own time since boot then (-1: none yet). */
+    private record Report(long nanos, long vehicleMs, DroneState state) {
     }
 }

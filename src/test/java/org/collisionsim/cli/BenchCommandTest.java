@@ -86,9 +86,9 @@ class BenchCommandTest {
         double wall = figure(out, "wall");
         assertThat(wall).isPositive();
         assertThat(figure(out, "CPU")).isPositive();
-        // two runs of some 3 simulated minutes each
+        // two runs of some 3 simulated minutes each (1-perpendicular: 166 s, as on SITL)
         double sim = figure(out, "simulated test time");
-        assertThat(sim).isBetween(2 * 170.0, 2 * 250.0);
+        assertThat(sim).isBetween(2 * 160.0, 2 * 250.0);
         // at speed-up 15 on two workers, never more than 2 × 15 simulated s of test per wall s
         assertThat(sim / wall).isLessThanOrEqualTo(30.0);
     }

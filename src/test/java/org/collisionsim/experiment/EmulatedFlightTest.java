@@ -21,9 +21,12 @@ import org.junit.jupiter.api.io.TempDir;
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class EmulatedFlightTest {
 
-    /** The emulator flies each 1-perpendicular mission (take-off 5 m, AUTO to disarmed) in about 177 s. */
-    private static final double MIN_FLIGHT_S = 170;
-    private static final double MAX_FLIGHT_S = 190;
+    /**
+     * The emulator flies each 1-perpendicular mission (take-off 5 m, start of the test to disarmed) in about 166 s, as
+     * ArduCopter 3.5.7 SITL does on its own clock (166.2–166.8 s; EmulatorPinnedToSitlTest holds it to 1 %).
+     */
+    private static final double MIN_FLIGHT_S = 160;
+    private static final double MAX_FLIGHT_S = 175;
 
     @TempDir
     Path temp;
@@ -105,7 +108,8 @@ class EmulatedFlightTest {
 
     private static void assertTrack(Path csv) throws Exception {
         List<String> lines = Files.readAllLines(csv);
-        assertThat(lines.get(0)).isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode");
+        assertThat(lines.get(0))
+                .isEqualTo("timeS,lat,lon,relativeAltM,utmX,utmY,groundSpeedMps,headingDeg,mode,armed,vehicleTimeS");
         // telemetry at 10 Hz over some 250 s of boot, take-off and flight
         assertThat(lines).hasSizeGreaterThan(500);
         double previous = -1;
@@ -113,7 +117,7 @@ class EmulatedFlightTest {
         Set<String> modes = new java.util.HashSet<>();
         for (String line : lines.subList(1, lines.size())) {
             String[] f = line.split(",");
-            assertThat(f).as(line).hasSize(9);
+            assertThat(f).as(line).hasSize(11);
             double t = Double.parseDouble(f[0]);
             assertThat(t).as(line).isGreaterThanOrEqualTo(previous);
             previous = t;
