@@ -28,8 +28,9 @@
     <assertj-swing.version>3.17.1</assertj-swing.version>
     <sshd.version>2.20.1</sshd.version>
     <!-- Tests tagged "sitl" need a real arducopter binary (ARDUCOPTER_BIN); they skip themselves without it. -->
-    <!-- Tests tagged "vm" boot real VMs (docs/vagrant.md): run them with -Dsurefire.excludedGroups= -Dgroups=vm. -->
-    <surefire.excludedGroups>vm</surefire.excludedGroups>
+    <!-- Tests tagged "vm" boot real VMs (docs/vagrant.md), "soak" run for minutes beside CPU hogs (docs/performance.md):
+         run them with -Dsurefire.excludedGroups= -Dgroups=vm (or soak). -->
+    <surefire.excludedGroups>vm,soak</surefire.excludedGroups>
   </properties>
 
   <dependencies>

@@ -5,7 +5,6 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.atomic.LongAdder;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.mission.InputException;
 import org.collisionsim.protocol.Protocol;
@@ -19,8 +18,6 @@ import org.collisionsim.geo.GeoPoint;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.geo.UtmPoint;
 import org.collisionsim.mavlink.Drone;
-import org.collisionsim.mavlink.DroneListener;
-import org.collisionsim.mavlink.DroneState;
 import org.collisionsim.mavlink.MavController;
 import org.collisionsim.mavlink.MavControllerConfig;
 import org.collisionsim.mavlink.MavStats;
@@ -185,33 +182,14 @@ public final class FlightBenchmark {
 
     /** The figures at one instant; {@code vehicleRate} the SITL vehicles' mean clock rate so far (NaN on the emulator). */
     private record Sample(ProcessSample process, long simNanos, long positions, MavStats mav, double vehicleRate,
-                          long vehiclesCpuNanos) {
-    }
-
-    /** Counts position reports per drone: each GLOBAL_POSITION_INT stamps the state with a new time. */
-    private static final class PositionCounter implements DroneListener {
-        private final LongAdder total;
-        private long lastPositionNanos = -1;
-
-        PositionCounter(LongAdder total) {
-            this.total = total;
-        }
-
-        @Override
-        public void onState(DroneState s) {
-            if (s.hasPosition() && s.positionNanos() != lastPositionNanos) {
-                lastPositionNanos = s.positionNanos();
-                total.increment();
-            }
-        }
+                          long vehiclesCpuNanos, double lagWallS) {
     }
 
     /**
-     * Watches the experiment's phases: counts positions from READY_TO_FLY, samples at the start of the test and
+     * Watches the experiment's phases: samples the position reports received and the rest at the start of the test and
      * {@code window} later (or when the test ends, if sooner).
      */
     private final class Meter extends ForwardingListener {
-        private final LongAdder positions = new LongAdder();
         private EventLoop loop;
         private MavController controller;
         private Sample start;
@@ -231,7 +209,6 @@ public final class FlightBenchmark {
         public void phase(Phase phase, double simS) {
             super.phase(phase, simS);
             switch (phase) {
-                case READY_TO_FLY -> controller.drones().forEach(d -> d.telemetry().addListener(new PositionCounter(positions)));
                 case TEST_IN_PROGRESS -> {
                     start = sample();
                     loop.after(window, this::finish);
@@ -249,9 +226,11 @@ public final class FlightBenchmark {
         }
 
         private Sample sample() {
-            return new Sample(ProcessSample.now(), loop.nanos(), positions.sum(), controller.stats(),
+            long positions = controller.drones().stream().mapToLong(d -> d.telemetry().positionReports()).sum();
+            return new Sample(ProcessSample.now(), loop.nanos(), positions, controller.stats(),
                     vehicles == null ? Double.NaN : meanVehicleClockRate(),
-                    vehicles == null ? 0 : ProcessSample.descendantsCpuNanos());
+                    vehicles == null ? 0 : ProcessSample.descendantsCpuNanos(),
+                    loop.isPaced() ? loop.pacing().maxLagWallS() : Double.NaN);
         }
 
         /** SITL: vehicle seconds per simulated second, averaged over the drones (what SITL delivered). */
@@ -271,7 +250,7 @@ public final class FlightBenchmark {
             double wallS = (b.process.wallNanos() - a.process.wallNanos()) / 1e9;
             double ratio = (b.positions - a.positions) / (drones * simS * streamRateHz);
             double emulatorRatio = vehicles != null ? b.vehicleRate : 1;
-            double lag = loop.isPaced() ? loop.pacing().maxLagWallS() : Double.NaN;
+            double lag = b.lagWallS; // at the window's end: the shutdown's closing of a hundred processes is not measured
             return new Result(drones, FlightBenchmark.this.clock,
                     FlightBenchmark.this.clock == ClockMode.VIRTUAL ? simS / wallS : speedup, run.outcome(), run.abortReason(), simS, wallS, ratio, emulatorRatio,
                     lag, b.process.cpuPercentSince(a.process), rssBaseline, b.process.rssBytes(),

@@ -35,6 +35,7 @@ public final class Telemetry {
     private String lastStatusText = "";
     private double vehicleClockRate = Double.NaN;
     private long vehicleBootMs = -1;
+    private long positionReports;
 
     Telemetry(int id, SimClock clock, Consumer<String> warnings) {
         this.id = id;
@@ -69,6 +70,14 @@ public final class Telemetry {
         return vehicleClockRate;
     }
 
+    /**
+     * GLOBAL_POSITION_INT reports with a position received so far: what a benchmark counts, since several may arrive
+     * at one instant of the run's clock (a socket read holds a burst) and so stamp the state alike.
+     */
+    public long positionReports() {
+        return positionReports;
+    }
+
     public void addListener(DroneListener listener) {
         listeners.add(listener);
     }
@@ -98,6 +107,7 @@ public final class Telemetry {
             if (Math.abs((long) p.lat()) > 900_000_000 || Math.abs((long) p.lon()) > 1_800_000_000) {
                 return false; // a corrupt frame with a valid checksum (found by fuzzing): no position at all
             }
+            positionReports++;
             double heading = p.hdg() == 0xFFFF ? s.headingDeg() : p.hdg() / 100.0;
             next = new DroneState(new GeoPoint(p.lat() / 1e7, p.lon() / 1e7, p.alt() / 1000.0),
                     p.relativeAlt() / 1000.0, p.vx() / 100.0, p.vy() / 100.0, p.vz() / 100.0, heading, s.mode(),
