@@ -19,6 +19,8 @@ import io.dronefleet.mavlink.minimal.MavAutopilot;
 import io.dronefleet.mavlink.minimal.MavState;
 import io.dronefleet.mavlink.minimal.MavType;
 import io.dronefleet.mavlink.util.EnumValue;
+import io.dronefleet.mavlink.MavlinkMessage;
+import java.util.List;
 import java.util.Set;
 import java.util.function.Consumer;
 import java.util.function.IntPredicate;
@@ -107,7 +109,13 @@ public final class Drone {
 
     /** Bytes from the drone (a datagram or a TCP read). */
     void receive(byte[] data, int off, int count) {
-        for (Object payload : connection.receive(data, off, count)) {
+        // no iterator and no copy: this runs for every datagram
+        List<MavlinkMessage<?>> messages = connection.decode(data, off, count);
+        for (int i = 0; i < messages.size(); i++) {
+            if (!connection.accept(messages.get(i))) {
+                continue; // another vehicle on a shared link
+            }
+            Object payload = messages.get(i).getPayload();
             if (telemetry.handle(payload)) {
                 requestStreams(); // SITL sends only HEARTBEAT until asked
             }

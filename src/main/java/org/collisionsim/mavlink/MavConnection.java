@@ -51,31 +51,30 @@ final class MavConnection implements DroneLink {
         this.codec = new MavCodec(MavCodec.GCS_SYSTEM_ID, MavCodec.GCS_COMPONENT_ID, MavCodec.Version.V1, reads);
     }
 
+    /** The whole messages among the bytes received (a datagram or a TCP read); the codec's list, not a copy. */
+    List<MavlinkMessage<?>> decode(byte[] data, int off, int count) {
+        return codec.decode(data, off, count);
+    }
+
     /**
-     * The payloads of this drone's messages among the bytes received (a datagram or a TCP read). The first autopilot
-     * HEARTBEAT fixes its address; from then on the messages of other systems are dropped.
+     * Whether a decoded message is this drone's (noting the frame's time if so). The first autopilot HEARTBEAT
+     * fixes its address; from then on the messages of other systems on a shared link are dropped.
      */
-    List<Object> receive(byte[] data, int off, int count) {
-        List<MavlinkMessage<?>> messages = codec.decode(data, off, count);
-        List<Object> payloads = new java.util.ArrayList<>(messages.size());
-        for (MavlinkMessage<?> message : messages) {
-            if (addressed && message.getOriginSystemId() != targetSystem) {
-                continue; // another vehicle on a shared link
-            }
-            Object payload = message.getPayload();
-            if (!addressed && payload instanceof Heartbeat hb
-                    && hb.autopilot().entry() != MavAutopilot.MAV_AUTOPILOT_INVALID) {
-                targetSystem = message.getOriginSystemId();
-                targetComponent = message.getOriginComponentId();
-                addressed = true;
-            }
-            lastFrameNanos = clock.nanos();
-            if (overSocket) {
-                lastFrameWallNanos = System.nanoTime();
-            }
-            payloads.add(payload);
+    boolean accept(MavlinkMessage<?> message) {
+        if (addressed && message.getOriginSystemId() != targetSystem) {
+            return false;
         }
-        return payloads;
+        if (!addressed && message.getPayload() instanceof Heartbeat hb
+                && hb.autopilot().entry() != MavAutopilot.MAV_AUTOPILOT_INVALID) {
+            targetSystem = message.getOriginSystemId();
+            targetComponent = message.getOriginComponentId();
+            addressed = true;
+        }
+        lastFrameNanos = clock.nanos();
+        if (overSocket) {
+            lastFrameWallNanos = System.nanoTime();
+        }
+        return true;
     }
 
     /** The link timeout has passed without a frame, on the run's clock and, over a socket, on the wall clock too. */
