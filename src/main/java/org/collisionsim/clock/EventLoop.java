@@ -276,7 +276,8 @@ public final class EventLoop implements SimClock, SimScheduler {
     private boolean poll(long waitWallNanos) {
         boolean handled = false;
         long at = System.nanoTime(); // what had arrived by now is read: the waiting poll reads it when it returns
-        for (IoSource s : List.copyOf(io)) {
+        for (int i = 0; i < io.size(); i++) { // no copy: sources are added and removed between polls, not in one
+            IoSource s = io.get(i);
             try {
                 // only the first waits: the others are read at once after it
                 handled |= s.poll(handled ? 0 : waitWallNanos);

@@ -210,14 +210,15 @@ public final class MavController implements AutoCloseable {
     // ---------------------------------------------------------------- on the loop
 
     private void tickAll() {
+        // by index, no copy: every 5 ms for every drone; only the experiment attaches or detaches, never a tick
         if (!tcpPeers.isEmpty()) {
             long now = System.nanoTime();
-            for (TcpPeer p : List.copyOf(tcpPeers)) {
-                p.retryConnectIfDue(now);
+            for (int i = 0; i < tcpPeers.size(); i++) {
+                tcpPeers.get(i).retryConnectIfDue(now);
             }
         }
-        for (Drone d : List.copyOf(drones)) {
-            tick(d);
+        for (int i = 0; i < drones.size(); i++) {
+            tick(drones.get(i));
         }
     }
 
