@@ -1,0 +1,45 @@
+package org.collisionsim.api;
+
+/**
+ * The protocol on one drone. The engine calls every method inline on the run's event loop thread, one call at a
+ * time for all drones (timers and order outcomes included), so an instance needs no locks of its own. A method
+ * that throws is reported once for that drone and ends the protocol on it only: the drone keeps its last order
+ * and the run and the other drones go on. One that loops or blocks stops the whole run, so the engine's watchdog
+ * voids the run after 10 s of CPU time or 10 s of waiting. Never block: wait for an order with
+ * {@code thenAccept}, not {@code join}.
+ */
+public interface DroneProtocol {
+
+    /** Every drone has a GPS fix, before set-up and take-off: a protocol may start talking now. */
+    default void start() {
+    }
+
+    /** The test has begun: drones fly their missions now; orders are meant for this phase. */
+    default void testStarted() {
+    }
+
+    /** The test has ended (or the run was aborted): the last callback; timers and the radio stop after it. */
+    default void testFinished() {
+    }
+
+    /** Whether it holds its drone out of its mission now: a drone standing still is then no stall. */
+    default boolean holding() {
+        return false;
+    }
+
+    /** Whether it landed its drone before the end of its mission on purpose (that is then no abort). */
+    default boolean emergencyLanded() {
+        return false;
+    }
+
+    /** What the desktop shows of the drone now: its state, the drone it deals with, what to draw. */
+    default ProtocolView view(long nowNanos) {
+        return ProtocolView.NONE;
+    }
+
+    /**
+     * Its figures for the results, from the start of the test to {@code untilNanos} (the drone's landing, or the
+     * end of the run): asked once, after {@link #testFinished()}.
+     */
+    DroneStats stats(long untilNanos);
+}

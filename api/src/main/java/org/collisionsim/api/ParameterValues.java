@@ -1,0 +1,41 @@
+package org.collisionsim.api;
+
+import java.time.Duration;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+/** The checked values of a properties file by key ({@link Parameters#load}), every key present. */
+public final class ParameterValues {
+
+    private final Map<String, String> values;
+
+    ParameterValues(Map<String, String> values) {
+        this.values = Collections.unmodifiableMap(new LinkedHashMap<>(values));
+    }
+
+    /** Every value as written, in parameter order: what a {@link Protocol#parameters()} returns. */
+    public Map<String, String> asMap() {
+        return values;
+    }
+
+    public String text(String key) {
+        String v = values.get(key);
+        if (v == null) {
+            throw new IllegalArgumentException("no parameter '" + key + "'");
+        }
+        return v;
+    }
+
+    public long integer(String key) {
+        return Long.parseLong(text(key));
+    }
+
+    public double decimal(String key) {
+        return Double.parseDouble(text(key));
+    }
+
+    public Duration millis(String key) {
+        return Duration.ofMillis(integer(key));
+    }
+}

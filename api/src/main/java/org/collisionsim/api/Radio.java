@@ -1,0 +1,26 @@
+package org.collisionsim.api;
+
+import java.nio.ByteBuffer;
+import java.util.List;
+
+/**
+ * The drone's wireless interface: broadcasts reach the other drones that the run's link model lets hear them
+ * (range, 802.11a losses on the 3D distance), as the thesis' beacons do. No acknowledgement, no retry, no order
+ * between senders: a radio, not a network.
+ */
+public interface Radio {
+
+    /** The largest payload of one datagram (a full thesis beacon of 120 points). */
+    int MAX_PAYLOAD_BYTES = 1468;
+
+    /**
+     * Broadcasts the bytes from {@code payload}'s position to its limit (left as they were).
+     *
+     * @return whether it went on the air (not after the test, nor before the drone has a position)
+     * @throws IllegalArgumentException above {@link #MAX_PAYLOAD_BYTES}
+     */
+    boolean send(ByteBuffer payload);
+
+    /** Every datagram received since the previous call, oldest first; never blocks. */
+    List<Datagram> receive();
+}

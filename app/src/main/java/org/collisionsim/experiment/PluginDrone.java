@@ -1,0 +1,346 @@
+package org.collisionsim.experiment;
+
+import java.nio.ByteBuffer;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.CompletionStage;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeoutException;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+import org.collisionsim.clock.SimScheduler;
+import org.collisionsim.api.GeoPoint;
+import org.collisionsim.geo.Utm;
+import org.collisionsim.api.UtmPoint;
+import org.collisionsim.mavlink.CommandResult;
+import org.collisionsim.mavlink.CopterMode;
+import org.collisionsim.mavlink.Drone;
+import org.collisionsim.mavlink.DroneState;
+import org.collisionsim.mission.MissionItem;
+import org.collisionsim.api.Datagram;
+import org.collisionsim.api.DroneContext;
+import org.collisionsim.api.DroneProtocol;
+import org.collisionsim.api.OrderOutcome;
+import org.collisionsim.api.OwnState;
+import org.collisionsim.api.Radio;
+import org.collisionsim.api.Timer;
+import org.collisionsim.api.Waypoint;
+
+/**
+ * What the engine gives a plug-in on one drone ({@link DroneContext}): its telemetry, timers and order outcomes,
+ * its radio. Every callback runs on the run's event loop, one at a time: one that would start inside another (an
+ * order refused at once, say) is queued at the same instant instead. The first callback that throws fails the
+ * plug-in on this drone: it is reported once and gets no callback after. The plug-in sees only the interface:
+ * nothing here reaches it but API types.
+ */
+final class PluginDrone implements DroneContext {
+
+    /** The radio of a protocol that has none. */
+    private static final Radio SILENT = new Radio() {
+        @Override
+        public boolean send(ByteBuffer payload) {
+            return false;
+        }
+
+        @Override
+        public List<Datagram> receive() {
+            return List.of();
+        }
+    };
+
+    private final Drone drone;
+    private final Utm utm;
+    private final List<Waypoint> mission;
+    private final int missionItems;
+    private final SimScheduler scheduler;
+    private final RadioMedium.DroneRadio radio;
+    private final ExperimentListener listener;
+    private final CallbackWatchdog watchdog;
+    /** Names the plug-in and the drone in the watchdog's verdict. */
+    private final String label;
+    /** Gets the one line saying why the plug-in failed here, once. */
+    private final Consumer<String> onFailure;
+    private final Set<ScheduledFuture<?>> timers = new HashSet<>();
+    private boolean closed;
+    private boolean failed;
+    /** The one line saying why the plug-in stopped on this drone, "" while it runs. */
+    private String failure = "";
+    private boolean inCallback;
+    private long testStartNanos = -1;
+    /** Set before the plug-in's testFinished: from then on its orders are refused (the engine lands the drone). */
+    private boolean ordersClosed;
+    /**
+     * The last order given: the next starts once it has ended. Orders are chains (AUTO then release control; take
+     * control then LOITER): a resume and a stop given in one step would otherwise interleave and end in LOITER
+     * without throttle, sinking.
+     */
+    private CompletableFuture<CommandResult> lastOrder = CompletableFuture.completedFuture(CommandResult.OK);
+    /** Set by the start callback once the factory made it; null before, or when that failed. */
+    DroneProtocol instance;
+    /** What the protocol answered after its latest callback: its state changes in its callbacks only. */
+    private boolean holding;
+    private boolean emergencyLanded;
+
+    /** @param radio null for a protocol without one */
+    PluginDrone(Drone drone, List<MissionItem> upload, Utm utm, SimScheduler scheduler, RadioMedium.DroneRadio radio,
+                ExperimentListener listener, CallbackWatchdog watchdog, String protocolName,
+                Consumer<String> onFailure) {
+        this.drone = drone;
+        this.utm = utm;
+        this.scheduler = scheduler;
+        this.radio = radio;
+        this.listener = listener;
+        this.watchdog = watchdog;
+        this.label = "protocol " + protocolName + " on drone " + drone.id();
+        this.onFailure = onFailure;
+        List<Waypoint> route = new ArrayList<>();
+        for (int seq = 0; seq < upload.size(); seq++) {
+            MissionItem item = upload.get(seq);
+            if (item.isPositional()) {
+                route.add(new Waypoint(seq, item.position(), utm.toUtm(item.position())));
+            }
+        }
+        this.mission = List.copyOf(route);
+        this.missionItems = upload.size();
+    }
+
+    /** Runs a callback of the plug-in, then notes its answers to the experiment's questions. */
+    void call(String what, Runnable callback) {
+        query(what, () -> {
+            callback.run();
+            return null;
+        }, null);
+    }
+
+    /** Runs a question (or callback) of the plug-in's; the fallback when it has failed, or fails now. */
+    <T> T query(String what, Supplier<T> question, T fallback) {
+        if (failed || watchdog.verdict() != null) {
+            return fallback; // a run the watchdog voided calls no plug-in again: it lands and ends
+        }
+        if (inCallback) {
+            // one callback at a time: this one runs right after the current one, at the same instant
+            scheduler.execute(() -> query(what, question, fallback));
+            return fallback;
+        }
+        inCallback = true;
+        watchdog.enter(label + ", in " + what);
+        try {
+            T answer = question.get();
+            DroneProtocol p = instance;
+            if (p != null) {
+                holding = p.holding();
+                emergencyLanded = p.emergencyLanded();
+            }
+            return answer;
+        } catch (RuntimeException | Error e) {
+            fail("threw " + e + " in " + what);
+            return fallback;
+        } finally {
+            watchdog.exit();
+            inCallback = false;
+        }
+    }
+
+    boolean failed() {
+        return failed;
+    }
+
+    String failure() {
+        return failure;
+    }
+
+    void failedBecause(String line) {
+        failure = line;
+    }
+
+    private void fail(String why) {
+        failed = true;
+        onFailure.accept(why);
+    }
+
+    /** Whether the protocol holds the drone out of its mission, as of its latest callback. */
+    boolean holding() {
+        return !failed && holding;
+    }
+
+    boolean emergencyLanded() {
+        return emergencyLanded;
+    }
+
+    long radioSent() {
+        return radio == null ? 0 : radio.sent();
+    }
+
+    /** The drone's position now (UTM, relative altitude), or null before its first fix: the radio's stamp. */
+    static Supplier<UtmPoint> position(Drone drone, Utm utm) {
+        return () -> {
+            DroneState s = drone.state();
+            return s.hasPosition() ? utm.toUtm(s.position().withAltM(s.relativeAltM())) : null;
+        };
+    }
+
+    @Override
+    public int droneId() {
+        return drone.id();
+    }
+
+    @Override
+    public long nowNanos() {
+        return scheduler.clock().nanos();
+    }
+
+    @Override
+    public long testStartNanos() {
+        return testStartNanos;
+    }
+
+    /** The experiment's instant, set before the testStarted callback is queued. */
+    void testStarted(long simNanos) {
+        testStartNanos = simNanos;
+    }
+
+    @Override
+    public OwnState state() {
+        DroneState s = drone.state();
+        GeoPoint p = s.hasPosition() ? s.position().withAltM(s.relativeAltM()) : null;
+        return new OwnState(s.positionNanos(), p, p == null ? null : utm.toUtm(p), s.groundSpeedMps(),
+                -s.velocityDownMps(), s.headingDeg(), s.mode().name(), s.armed(), s.currentWaypoint());
+    }
+
+    @Override
+    public List<Waypoint> mission() {
+        return mission;
+    }
+
+    @Override
+    public int missionItems() {
+        return missionItems;
+    }
+
+    @Override
+    public Radio radio() {
+        return radio == null ? SILENT : radio;
+    }
+
+    @Override
+    public Timer every(Duration period, Runnable task) {
+        return track(scheduler.every(period, () -> fired(task)));
+    }
+
+    @Override
+    public Timer after(Duration delay, Runnable task) {
+        return track(scheduler.after(delay, () -> fired(task)));
+    }
+
+    private void fired(Runnable task) {
+        if (!closed) {
+            call("timer", task);
+        }
+    }
+
+    private Timer track(ScheduledFuture<?> f) {
+        timers.removeIf(ScheduledFuture::isDone); // one-shot timers that ran
+        timers.add(f);
+        if (closed) {
+            f.cancel(false);
+        }
+        return () -> {
+            f.cancel(false);
+            timers.remove(f);
+        };
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> stop() {
+        return outcome(drone.action()::stop);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> moveTo(GeoPoint target) {
+        // A guided go-to is only obeyed in GUIDED; a stopped drone is in LOITER.
+        return outcome(() -> drone.action().setMode(CopterMode.GUIDED)
+                .thenCompose(r -> r.ok() ? drone.action().moveTo(target) : CompletableFuture.completedFuture(r)));
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> resumeMission() {
+        // AUTO first: released in LOITER, even for a moment, the drone would sink (no throttle); if AUTO is
+        // refused it keeps hovering under control, and the experiment's stall check ends the run.
+        return outcome(() -> drone.action().setMode(CopterMode.AUTO)
+                .thenCompose(r -> r.ok() ? drone.action().releaseControl() : CompletableFuture.completedFuture(r)));
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setSpeed(double speedMps) {
+        return outcome(() -> drone.action().setSpeed(speedMps));
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> land() {
+        return outcome(drone.action()::land);
+    }
+
+    /** From now on every order is refused: the test is over (or stopped on a collision). */
+    void closeOrders() {
+        ordersClosed = true;
+    }
+
+    /**
+     * The order's end, told as a callback: what the plug-in chains on it runs there, guarded. After the test no
+     * order goes out: a stop or resume then would fight the engine's landing.
+     */
+    private CompletionStage<OrderOutcome> outcome(Supplier<CompletableFuture<CommandResult>> send) {
+        CompletableFuture<OrderOutcome> out = new CompletableFuture<>();
+        CompletableFuture<CommandResult> order = lastOrder.handle((r, t) -> null).thenCompose(x -> ordersClosed
+                ? CompletableFuture.completedFuture(CommandResult.DENIED) : send.get());
+        lastOrder = order;
+        order.whenComplete((r, t) -> {
+            OrderOutcome o = outcome(r, t);
+            call("order outcome", () -> out.complete(o));
+        });
+        return out.minimalCompletionStage();
+    }
+
+    static OrderOutcome outcome(CommandResult r, Throwable t) {
+        if (t != null) {
+            Throwable cause = t instanceof CompletionException && t.getCause() != null ? t.getCause() : t;
+            return new OrderOutcome(cause instanceof TimeoutException ? OrderOutcome.Status.TIMED_OUT
+                    : OrderOutcome.Status.REFUSED, cause.toString());
+        }
+        return switch (r) {
+            case OK -> OrderOutcome.DONE;
+            case TIMEOUT, LINK_LOST -> new OrderOutcome(OrderOutcome.Status.TIMED_OUT, r.name());
+            default -> new OrderOutcome(OrderOutcome.Status.REFUSED, r.name());
+        };
+    }
+
+    @Override
+    public UtmPoint toUtm(GeoPoint p) {
+        return utm.toUtm(p);
+    }
+
+    @Override
+    public GeoPoint toGeo(UtmPoint p) {
+        return utm.toGeo(p);
+    }
+
+    @Override
+    public void log(String message) {
+        listener.event("drone " + drone.id() + ": " + message, scheduler.clock().seconds());
+    }
+
+    /** After the last callback: no more timers, nothing more on the air. */
+    void close() {
+        closed = true;
+        timers.forEach(f -> f.cancel(false));
+        timers.clear();
+        if (radio != null) {
+            radio.close();
+        }
+    }
+}

@@ -1,0 +1,212 @@
+package org.collisionsim.testkit;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionStage;
+import org.collisionsim.api.DroneContext;
+import org.collisionsim.api.GeoPoint;
+import org.collisionsim.api.OrderOutcome;
+import org.collisionsim.api.OwnState;
+import org.collisionsim.api.Radio;
+import org.collisionsim.api.Timer;
+import org.collisionsim.api.UtmPoint;
+import org.collisionsim.api.Waypoint;
+
+/**
+ * One drone's context in a unit test, on a {@link ManualClock}: the test sets its state and mission, the protocol's
+ * timers run as the clock advances, its orders are recorded and answered (by default {@code DONE}, at the clock's
+ * next step, never inline, as the engine answers them), its log lines kept. It does not fly: a test moves it with
+ * {@link #setState} or {@link #placeAt}.
+ *
+ * <p>Its {@link #toUtm} is a local flat projection around {@code origin} (metres east and north, zone 0), close to
+ * UTM over a few kilometres and free of any projection library.
+ */
+public final class FakeDrone implements DroneContext {
+
+    private static final double EARTH_RADIUS_M = 6_371_008.8;
+
+    /** An order the protocol gave, as recorded: {@code target} and {@code speedMps} where the order has them. */
+    public record Order(Kind kind, GeoPoint target, double speedMps, long atNanos) {
+        public enum Kind { STOP, MOVE_TO, RESUME_MISSION, SET_SPEED, LAND }
+    }
+
+    private final int id;
+    private final ManualClock clock;
+    private final Radio radio;
+    private final GeoPoint origin;
+    private final List<Order> orders = new ArrayList<>();
+    private final List<String> log = new ArrayList<>();
+    private OwnState state;
+    private List<Waypoint> mission = List.of();
+    private int missionItems;
+    private long testStartNanos = -1;
+    private OrderOutcome answer = OrderOutcome.DONE;
+
+    /**
+     * Drone {@code id} at {@code origin} (its home, and the projection's centre), landed and disarmed in STABILIZE,
+     * with {@code radio}.
+     */
+    public FakeDrone(int id, ManualClock clock, GeoPoint origin, Radio radio) {
+        this.id = id;
+        this.clock = clock;
+        this.origin = origin;
+        this.radio = radio;
+        this.state = new OwnState(clock.nowNanos(), origin, toUtm(origin), 0, 0, 0, "STABILIZE", false, 0);
+    }
+
+    @Override
+    public int droneId() {
+        return id;
+    }
+
+    @Override
+    public long nowNanos() {
+        return clock.nowNanos();
+    }
+
+    @Override
+    public long testStartNanos() {
+        return testStartNanos;
+    }
+
+    /** When the test started (simulation nanos), as the engine sets it for every drone. */
+    public void setTestStartNanos(long nanos) {
+        testStartNanos = nanos;
+    }
+
+    @Override
+    public OwnState state() {
+        return state;
+    }
+
+    public void setState(OwnState s) {
+        state = s;
+    }
+
+    /**
+     * Puts the drone at {@code position} (altitude relative to home), flying in {@code mode} at {@code speedMps}
+     * towards {@code headingDeg}, armed, now.
+     */
+    public void placeAt(GeoPoint position, double speedMps, double headingDeg, String mode) {
+        state = new OwnState(clock.nowNanos(), position, toUtm(position), speedMps, 0, headingDeg, mode, true,
+                state.currentWaypoint());
+    }
+
+    /** The mission item it flies to now (as the flight controller reports it). */
+    public void setCurrentWaypoint(int seq) {
+        OwnState o = state;
+        state = new OwnState(o.positionNanos(), o.position(), o.utm(), o.groundSpeedMps(), o.climbMps(),
+                o.headingDeg(), o.mode(), o.armed(), seq);
+    }
+
+    @Override
+    public List<Waypoint> mission() {
+        return mission;
+    }
+
+    @Override
+    public int missionItems() {
+        return missionItems;
+    }
+
+    /** The uploaded mission: these positional items (seq 0 the home) and a final LAND. */
+    public void setMission(List<GeoPoint> points) {
+        List<Waypoint> w = new ArrayList<>();
+        for (int i = 0; i < points.size(); i++) {
+            w.add(new Waypoint(i, points.get(i), toUtm(points.get(i))));
+        }
+        mission = List.copyOf(w);
+        missionItems = points.size() + 1;
+    }
+
+    @Override
+    public Radio radio() {
+        return radio;
+    }
+
+    @Override
+    public Timer every(Duration period, Runnable task) {
+        return clock.every(period, task);
+    }
+
+    @Override
+    public Timer after(Duration delay, Runnable task) {
+        return clock.after(delay, task);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> stop() {
+        return order(Order.Kind.STOP, null, Double.NaN);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> moveTo(GeoPoint target) {
+        return order(Order.Kind.MOVE_TO, target, Double.NaN);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> resumeMission() {
+        return order(Order.Kind.RESUME_MISSION, null, Double.NaN);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setSpeed(double speedMps) {
+        return order(Order.Kind.SET_SPEED, null, speedMps);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> land() {
+        return order(Order.Kind.LAND, null, Double.NaN);
+    }
+
+    /** How the following orders end (by default {@link OrderOutcome#DONE}). */
+    public void answerOrdersWith(OrderOutcome outcome) {
+        answer = outcome;
+    }
+
+    /** Every order given so far, oldest first. */
+    public List<Order> orders() {
+        return List.copyOf(orders);
+    }
+
+    private CompletionStage<OrderOutcome> order(Order.Kind kind, GeoPoint target, double speedMps) {
+        orders.add(new Order(kind, target, speedMps, clock.nowNanos()));
+        CompletableFuture<OrderOutcome> outcome = new CompletableFuture<>();
+        OrderOutcome now = answer;
+        clock.after(Duration.ZERO, () -> outcome.complete(now));
+        return outcome;
+    }
+
+    @Override
+    public UtmPoint toUtm(GeoPoint p) {
+        double north = Math.toRadians(p.latDeg() - origin.latDeg()) * EARTH_RADIUS_M;
+        double east = Math.toRadians(p.lonDeg() - origin.lonDeg()) * EARTH_RADIUS_M
+                * Math.cos(Math.toRadians(origin.latDeg()));
+        return new UtmPoint(east, north, p.altM(), 0, origin.latDeg() < 0);
+    }
+
+    @Override
+    public GeoPoint toGeo(UtmPoint p) {
+        return offset(origin, p.eastingM(), p.northingM(), p.altM());
+    }
+
+    /** The point {@code eastM} east and {@code northM} north of {@code origin}, {@code altM} above home. */
+    public static GeoPoint offset(GeoPoint origin, double eastM, double northM, double altM) {
+        double lat = origin.latDeg() + Math.toDegrees(northM / EARTH_RADIUS_M);
+        double lon = origin.lonDeg() + Math.toDegrees(eastM / (EARTH_RADIUS_M
+                * Math.cos(Math.toRadians(origin.latDeg()))));
+        return new GeoPoint(lat, lon, altM);
+    }
+
+    @Override
+    public void log(String message) {
+        log.add("drone " + id + ": " + message);
+    }
+
+    /** Every line the protocol logged, oldest first, prefixed with the drone as in the run's log. */
+    public List<String> logLines() {
+        return List.copyOf(log);
+    }
+}
