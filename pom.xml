@@ -16,6 +16,9 @@
   <modules>
     <module>api</module>
     <module>testkit</module>
+    <!-- The tutorial's plug-in (docs/protocols.md), a project of its own on the API alone: built and unit-tested
+         here, flown by the application's TutorialTest. -->
+    <module>examples/neighbours</module>
     <module>app</module>
   </modules>
 
@@ -42,6 +45,9 @@
     <surefire.excludedGroups>vm,soak</surefire.excludedGroups>
     <!-- The protocol API's own version (semantic versioning, checked against the last release: docs/protocols.md). -->
     <api.version>1.0.0</api.version>
+    <!-- The API's last release, which every build's API is checked against (.ci/api-baseline builds it). -->
+    <api.baseline.version>1.0.0</api.baseline.version>
+    <api.baseline.commit>c11276b2dd9852bf9cd97019fbaef4d876571dd0</api.baseline.commit>
     <!-- Tests run from the top folder: they read missions/, config/ and ns3/ as the launcher's user does. -->
     <top.dir>${maven.multiModuleProjectDirectory}</top.dir>
   </properties>

@@ -66,4 +66,52 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- The compatibility check against the last release (api/baseline), when .ci/api-baseline has built it:
+         an incompatible change without a major version, or an addition without a minor one, fails the build. -->
+    <profile>
+      <id>api-check</id>
+      <activation>
+        <file>
+          <exists>${basedir}/../target/api-baseline/commit</exists>
+        </file>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>com.github.siom79.japicmp</groupId>
+            <artifactId>japicmp-maven-plugin</artifactId>
+            <version>0.23.1</version>
+            <configuration>
+              <oldVersion>
+                <file>
+                  <path>${basedir}/../target/api-baseline/collisionsim-api-${api.baseline.version}.jar</path>
+                </file>
+              </oldVersion>
+              <newVersion>
+                <file>
+                  <path>${project.build.directory}/${project.artifactId}-${project.version}.jar</path>
+                </file>
+              </newVersion>
+              <parameter>
+                <breakBuildBasedOnSemanticVersioning>true</breakBuildBasedOnSemanticVersioning>
+                <breakBuildOnBinaryIncompatibleModifications>true</breakBuildOnBinaryIncompatibleModifications>
+                <breakBuildOnSourceIncompatibleModifications>true</breakBuildOnSourceIncompatibleModifications>
+                <onlyModified>true</onlyModified>
+                <skipHtmlReport>true</skipHtmlReport>
+              </parameter>
+            </configuration>
+            <executions>
+              <execution>
+                <id>api-check</id>
+                <phase>verify</phase>
+                <goals><goal>cmp</goal></goals>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
