@@ -13,7 +13,9 @@ import javax.swing.JPanel;
 
 /**
  * A modal form whose values are checked in the background as they are typed: the check's one-line message under
- * the form, OK enabled only while the latest check passed. The configuration and protocol dialogs.
+ * the form, OK disabled only while the latest check failed. OK pressed while a check is still running is kept and
+ * takes effect when the check passes (on a busy machine a check takes seconds, and an early press must not be
+ * lost); a failing check drops it and says why. The configuration and protocol dialogs.
  *
  * @param <C> what a passing check yields
  * @param <R> what OK hands back
@@ -24,6 +26,7 @@ abstract class CheckedDialog<C, R> extends JDialog {
     protected final JLabel message = new JLabel(" ");
     protected final JButton ok = new JButton("OK");
     private C lastChecked;
+    private boolean okPressed;
     private R result;
 
     CheckedDialog(Window owner, String title, String name) {
@@ -35,10 +38,17 @@ abstract class CheckedDialog<C, R> extends JDialog {
         message.setForeground(new Color(0xB00020));
         ok.addActionListener(e -> {
             if (lastChecked != null) {
-                result = accept(lastChecked);
-                dispose();
+                close(lastChecked);
+            } else {
+                okPressed = true;
+                message.setText("checking… (OK as soon as the values pass)");
             }
         });
+    }
+
+    private void close(C checked) {
+        result = accept(checked);
+        dispose();
     }
 
     /** What OK hands back for the values that passed. */
@@ -67,30 +77,30 @@ abstract class CheckedDialog<C, R> extends JDialog {
         return Optional.ofNullable(result);
     }
 
-    boolean okEnabled() {
-        return ok.isEnabled();
-    }
-
-    /** What OK would accept now (null while invalid or being checked). */
+    /** What OK would accept now (null while invalid or being checked): the form's values have been checked. */
     C checkedNow() {
         return lastChecked;
     }
 
-    /** A value changed: nothing may be accepted until its check is back. */
+    /** A value changed: nothing may be accepted until its check is back; OK pressed now waits for it. */
     protected void checking() {
-        ok.setEnabled(false);
         lastChecked = null;
-        message.setText("checking…");
+        ok.setEnabled(true);
+        message.setText(okPressed ? "checking… (OK as soon as the values pass)" : "checking…");
     }
 
     protected void passed(C checked) {
         lastChecked = checked;
         message.setText(" ");
         ok.setEnabled(true);
+        if (okPressed) {
+            close(checked);
+        }
     }
 
     protected void failed(String text) {
         lastChecked = null;
+        okPressed = false;
         message.setText(text);
         ok.setEnabled(false);
     }

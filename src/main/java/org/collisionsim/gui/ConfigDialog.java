@@ -21,8 +21,8 @@ import javax.swing.JTextField;
 /**
  * The configuration dialog (thesis fig. 3): vehicles and missions, the host the drones talk to, the display's
  * refresh, the protocol on or off, the link model, and the flight values of the command line. Every edit is
- * checked in the background with the command line's loaders; OK stays disabled while anything is invalid or
- * still being checked, and the one-line message shows under the form.
+ * checked in the background with the command line's loaders; OK is disabled while anything is invalid, OK pressed
+ * while a check is still running closes the dialog once it passes, and the one-line message shows under the form.
  */
 final class ConfigDialog extends CheckedDialog<SettingsCheck.Checked, ConfigDialog.Result> {
 

@@ -5,6 +5,8 @@ import java.awt.Dimension;
 import java.awt.FlowLayout;
 import java.awt.Font;
 import java.awt.GridLayout;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.IOException;
@@ -80,6 +82,8 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
     private FleetSnapshot lastSnapshot;
     private ShutdownDialog shutdown;
     private ResultsDialog results;
+    /** The collision message while it is shown: the results wait for it, rather than cover it. */
+    private JDialog collisionDialog;
     private boolean collisionShown;
     private final List<String> shutdownWarnings = new ArrayList<>();
 
@@ -280,6 +284,7 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
         JDialog dialog = pane.createDialog(this, "Collision");
         dialog.setName("collision");
         dialog.setModal(false);
+        collisionDialog = dialog;
         dialog.setVisible(true);
     }
 
@@ -344,7 +349,18 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
                     // the engine's copy only loses the states; Save writes them where the user wants them
                 }
             });
-            results.setVisible(true);
+            ResultsDialog shown = results;
+            if (collisionDialog != null && collisionDialog.isShowing()) {
+                // OK hides the option pane's dialog (it is not disposed)
+                collisionDialog.addComponentListener(new ComponentAdapter() {
+                    @Override
+                    public void componentHidden(ComponentEvent e) {
+                        shown.setVisible(true);
+                    }
+                });
+            } else {
+                shown.setVisible(true);
+            }
         }
     }
 

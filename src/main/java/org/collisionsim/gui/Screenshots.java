@@ -50,7 +50,7 @@ public final class Screenshots {
 
         ConfigDialog config = onEdt(() -> new ConfigDialog(null, settings, checker)
                 .withReplay(new ReplayOpener(context)));
-        await("the configuration to be checked", () -> onEdtQuiet(() -> config.okEnabled()));
+        await("the configuration to be checked", () -> onEdtQuiet(() -> config.checkedNow() != null));
         capture(config, outDir.resolve("config.png"));
         SettingsCheck.Checked checked = onEdt(config::checkedNow);
         onEdt(() -> {
@@ -59,7 +59,7 @@ public final class Screenshots {
         });
 
         ProtocolDialog protocol = onEdt(() -> new ProtocolDialog(null, checked.protocol(), checker));
-        await("the protocol values to be checked", () -> onEdtQuiet(protocol::okEnabled));
+        await("the protocol values to be checked", () -> onEdtQuiet(() -> protocol.checkedNow() != null));
         capture(protocol, outDir.resolve("protocol.png"));
         onEdt(() -> {
             protocol.dispose();
@@ -68,7 +68,7 @@ public final class Screenshots {
         // another plug-in's own parameters (the one `collisionsim protocols` lists as dtn)
         ProtocolDialog dtn = onEdt(() -> new ProtocolDialog(null, SettingsCheck.choice(checker.catalog(), "dtn",
                 Map.of()), checker));
-        await("the dtn values to be checked", () -> onEdtQuiet(dtn::okEnabled));
+        await("the dtn values to be checked", () -> onEdtQuiet(() -> dtn.checkedNow() != null));
         capture(dtn, outDir.resolve("protocol-dtn.png"));
         onEdt(() -> {
             dtn.dispose();

@@ -51,16 +51,16 @@ class BatteryWindowTest {
             FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
             GuiHarness.awaitText(w.label("battery.message"), temp.resolve("no-such-folder") + ": not a folder of scenarios");
             w.button("battery.start").requireDisabled();
-            w.textBox("battery.runs").deleteText().enterText("0");
-            w.textBox("battery.folder").deleteText().enterText(scenarios.toString());
+            GuiHarness.fill(w.textBox("battery.runs"), "0");
+            GuiHarness.fill(w.textBox("battery.folder"), scenarios.toString());
             GuiHarness.awaitText(w.label("battery.message"), "--runs: must be 1..100000, got 0");
             w.button("battery.start").requireDisabled();
-            w.textBox("battery.runs").deleteText().enterText("1");
-            w.textBox("battery.seed").deleteText().enterText("3");
-            w.textBox("battery.jobs").deleteText().enterText("2");
-            w.textBox("battery.speedup").deleteText().enterText("20");
-            w.textBox("battery.link").deleteText().enterText("80211a");
-            w.button("battery.start").requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS)).click();
+            GuiHarness.fill(w.textBox("battery.runs"), "1");
+            GuiHarness.fill(w.textBox("battery.seed"), "3");
+            GuiHarness.fill(w.textBox("battery.jobs"), "2");
+            GuiHarness.fill(w.textBox("battery.speedup"), "20");
+            GuiHarness.fill(w.textBox("battery.link"), "80211a");
+            start(w);
 
             BatteryWindow window = (BatteryWindow) w.target();
             // on virtual time this battery lasts about a second: the runs under way are shown by the cancel test
@@ -74,10 +74,9 @@ class BatteryWindowTest {
             assertThat(w.button("battery.cancel").target().isEnabled()).isFalse();
 
             Path saved = Files.createDirectories(temp.resolve("saved"));
-            w.button("battery.save").requireEnabled().click();
-            JFileChooserFixture chooser = w.fileChooser(Timeout.timeout(10, TimeUnit.SECONDS));
+            JFileChooserFixture chooser = GuiHarness.openChooser(w, "battery.save");
             chooser.selectFile(saved.toFile());
-            chooser.approve();
+            GuiHarness.approve(chooser);
             GuiHarness.await("the battery to be saved", Duration.ofSeconds(30),
                     () -> w.label("battery.status").text().equals("saved to " + saved));
 
@@ -110,7 +109,7 @@ class BatteryWindowTest {
                 assertThat(dir.resolve("run.log")).content().contains("phase: test in progress");
             }
 
-            w.button("battery.close").click();
+            GuiHarness.closeWith(w, "battery.close");
             assertThat(h.exited.await(30, TimeUnit.SECONDS)).isTrue();
             GuiHarness.await("the temporary battery folder to be deleted", Duration.ofSeconds(30),
                     () -> !Files.exists(window.batteryDir()));
@@ -129,8 +128,8 @@ class BatteryWindowTest {
             GuiHarness.await("the third run's test", BATTERY, () -> w.label("battery.running").text()
                     .contains("#2 6-crop-field seed 1 with avoidance (test in progress)"));
             assertThat(w.label("battery.timeLeft").text()).containsPattern("time left: about \\d");
-            w.button("battery.cancel").click();
-            assertThat(w.label("battery.status").text()).startsWith("stopping");
+            GuiHarness.clickUntil(w.button("battery.cancel"), "the battery to stop",
+                    () -> w.label("battery.status").target().getText().startsWith("stopping"));
             awaitEnd(window);
 
             assertThat(w.label("battery.summary").text())
@@ -182,12 +181,12 @@ class BatteryWindowTest {
             GuiHarness.closeWith(config, "battery");
             FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
             w.label("battery.vehicles").requireText("built-in emulator");
-            w.textBox("battery.folder").deleteText().enterText("missions/thesis/2-head-on/speeds.txt");
+            GuiHarness.fill(w.textBox("battery.folder"), "missions/thesis/2-head-on/speeds.txt");
             GuiHarness.awaitText(w.label("battery.message"), "missions/thesis/2-head-on/speeds.txt: not a folder of scenarios");
             w.button("battery.start").requireDisabled();
-            w.textBox("battery.folder").deleteText().enterText("missions/thesis");
+            GuiHarness.fill(w.textBox("battery.folder"), "missions/thesis");
             w.button("battery.start").requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS));
-            w.button("battery.close").click();
+            GuiHarness.closeWith(w, "battery.close");
             assertThat(h.exited.await(30, TimeUnit.SECONDS)).isTrue();
             assertThat(h.prefs.get("battery.folder", null)).as("remembered only when a battery starts").isNull();
         }
@@ -204,15 +203,22 @@ class BatteryWindowTest {
     }
 
     /** The battery window on these scenarios, one seed at speed-up 20, {@code jobs} at once, started. */
-    private static FrameFixture started(GuiHarness h, Path scenarios, int jobs) {
+    private static FrameFixture started(GuiHarness h, Path scenarios, int jobs) throws InterruptedException {
         h.prefs.put("battery.jobs", Integer.toString(jobs));
         h.prefs.put("battery.speedup", "20");
         h.prefs.put("battery.runs", "1");
         Robot robot = h.robot();
         BatteryWindow.launch(h.context, scenarios);
         FrameFixture w = WindowFinder.findFrame("battery").withTimeout(60, TimeUnit.SECONDS).using(robot);
-        w.button("battery.start").requireEnabled(Timeout.timeout(20, TimeUnit.SECONDS)).click();
+        start(w);
         return w;
+    }
+
+    /** Start, once its check passed: the form's fields lock while the battery runs. */
+    private static void start(FrameFixture w) throws InterruptedException {
+        w.button("battery.start").requireEnabled(Timeout.timeout(60, TimeUnit.SECONDS));
+        GuiHarness.clickUntil(w.button("battery.start"), "the battery to start",
+                () -> !w.textBox("battery.runs").target().isEnabled());
     }
 
     /** A folder holding copies of these thesis scenarios. */

@@ -10,12 +10,12 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.JLabel;
 import javax.swing.SwingUtilities;
 import org.assertj.swing.core.Robot;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
-import org.assertj.swing.timing.Timeout;
 import org.collisionsim.cli.PluginJars;
 import org.collisionsim.experiment.RunSpec;
 import org.junit.jupiter.api.BeforeAll;
@@ -31,7 +31,6 @@ import org.junit.jupiter.api.parallel.ResourceLock;
 @ResourceLock(GuiHarness.SCREEN)
 class ConfigDialogTest {
 
-    private static final Timeout DIALOG = Timeout.timeout(20, TimeUnit.SECONDS);
     private static final String THREE = "missions/multi/3-head-on-and-crossing";
     private static final String TWO = "missions/thesis/2-head-on";
 
@@ -69,6 +68,60 @@ class ConfigDialogTest {
             }
             """;
 
+    /**
+     * A plug-in whose values take as long to check as the test wants: its loader waits until the file its one
+     * parameter names exists (a check that reads files on a busy machine, made slow on purpose).
+     */
+    private static final String GATE = """
+            package lab;
+
+            import java.nio.file.Files;
+            import java.nio.file.Path;
+            import java.util.List;
+            import java.util.Map;
+            import org.collisionsim.mission.InputException;
+            import org.collisionsim.protocol.*;
+
+            public final class Gate implements ProtocolFactory {
+                static final List<Parameter> PARAMETERS = List.of(new Parameter("gate.file", "gate",
+                        Parameter.Type.TEXT, "", "none", 0, 0, "Checked once this file exists (none: at once)"));
+
+                public String name() { return "gate"; }
+                public String description() { return "Checks its values when told"; }
+                public List<Parameter> parameters() { return PARAMETERS; }
+
+                public Protocol configure(Path file) throws InputException {
+                    ParameterValues v = Parameters.load(file, PARAMETERS);
+                    String gate = v.text("gate.file");
+                    long deadline = System.nanoTime() + 120_000_000_000L;
+                    while (!gate.equals("none") && !Files.exists(Path.of(gate))) {
+                        if (System.nanoTime() > deadline) {
+                            throw new InputException("gate.file: " + gate + " never appeared");
+                        }
+                        try {
+                            Thread.sleep(10);
+                        } catch (InterruptedException e) {
+                            Thread.currentThread().interrupt();
+                            throw new InputException("gate.file: interrupted");
+                        }
+                    }
+                    if (gate.endsWith(".bad")) {
+                        throw new InputException("gate.file: " + gate + " is a bad one");
+                    }
+                    return new Protocol() {
+                        public String name() { return "gate"; }
+                        public Map<String, String> parameters() { return v.asMap(); }
+                        public boolean usesRadio() { return false; }
+                        public DroneProtocol create(DroneContext drone) {
+                            return new DroneProtocol() {
+                                public DroneStats stats(long untilNanos) { return DroneStats.NONE; }
+                            };
+                        }
+                    };
+                }
+            }
+            """;
+
     @BeforeAll
     static void display() {
         GuiHarness.assumeDisplay();
@@ -88,28 +141,28 @@ class ConfigDialogTest {
             new Desktop(h.context).launch(Path.of(THREE));
 
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(config);
             config.comboBox("drones").requireSelection("3");
             assertThat(config.comboBox("drones").contents()).containsExactly("1", "2", "3");
 
-            config.comboBox("drones").selectItem("1");
-            config.textBox("speedup").deleteText().enterText("12");
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.choose(config.comboBox("drones"), "1");
+            GuiHarness.fill(config.textBox("speedup"), "12");
+            GuiHarness.awaitChecked(config);
             config.comboBox("drones").requireSelection("1"); // another value of the same scenario keeps it
 
-            config.textBox("scenarioFolder").deleteText().enterText(TWO);
+            GuiHarness.fill(config.textBox("scenarioFolder"), TWO);
             awaitContents(config, "1", "2");
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(config);
             config.comboBox("drones").requireSelection("2");
 
-            config.textBox("scenarioFolder").deleteText().enterText(THREE);
+            GuiHarness.fill(config.textBox("scenarioFolder"), THREE);
             awaitContents(config, "1", "2", "3");
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(config);
             config.comboBox("drones").requireSelection("3");
             ConfigDialog dialog = (ConfigDialog) config.target();
             assertThat(GuiActionRunner.execute(() -> dialog.checkedNow().drones())).isEqualTo(3);
             assertThat(GuiActionRunner.execute(() -> dialog.settings().drones())).isEqualTo("3");
-            config.button("cancel").click();
+            GuiHarness.closeWith(config, "cancel");
             assertThat(h.exited.await(20, TimeUnit.SECONDS)).isTrue();
         }
     }
@@ -123,29 +176,29 @@ class ConfigDialogTest {
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(),
                     new SettingsCheck(Map.of()));
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(config);
             config.textBox("vmFolder").requireDisabled();
 
-            config.radioButton("backend.vagrant").click();
+            GuiHarness.setSelected(config.radioButton("backend.vagrant"), true);
             config.textBox("vmFolder").requireEnabled();
             GuiHarness.awaitText(config.label("message"), "--backend vagrant: give the folder of drone VMs with --vm-dir DIR");
             config.button("ok").requireDisabled();
-            config.textBox("vmFolder").enterText(temp.resolve("missing").toString());
+            GuiHarness.fill(config.textBox("vmFolder"), temp.resolve("missing").toString());
             GuiHarness.awaitText(config.label("message"), temp.resolve("missing") + ": --vm-dir: not a folder");
-            config.textBox("vmFolder").deleteText().enterText(file.toString());
+            GuiHarness.fill(config.textBox("vmFolder"), file.toString());
             GuiHarness.awaitText(config.label("message"), file + ": --vm-dir: not a folder");
             config.button("ok").requireDisabled();
-            config.textBox("vmFolder").deleteText().enterText(fleet.toString());
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.fill(config.textBox("vmFolder"), fleet.toString());
+            GuiHarness.awaitChecked(config);
 
-            config.textBox("host").deleteText().enterText("localhost");
+            GuiHarness.fill(config.textBox("host"), "localhost");
             GuiHarness.awaitText(config.label("message"), "--host-ip: expected an IP address, got 'localhost'");
             config.button("ok").requireDisabled();
-            config.textBox("host").deleteText().enterText("127.0.0.1");
-            config.textBox("port").deleteText().enterText("70000");
+            GuiHarness.fill(config.textBox("host"), "127.0.0.1");
+            GuiHarness.fill(config.textBox("port"), "70000");
             GuiHarness.awaitText(config.label("message"), "--port: must be 0..65535, got 70000");
-            config.textBox("port").deleteText().enterText("14550");
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.fill(config.textBox("port"), "14550");
+            GuiHarness.awaitChecked(config);
             GuiHarness.closeWith(config, "ok");
 
             GuiHarness.await("the dialog's answer", Duration.ofSeconds(20), () -> answer.get() != null);
@@ -172,12 +225,12 @@ class ConfigDialogTest {
             SettingsCheck checker = new SettingsCheck(Map.of(), protocols);
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(), checker);
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(config);
             // what `collisionsim protocols` lists, the jar's included; "none" is the protocol switched off
             awaitContents(config.comboBox("protocolName").target(), "dtn", "mbcap", "quiet", "thesis");
             config.comboBox("protocolName").requireSelection("thesis");
-            config.comboBox("protocolName").selectItem("quiet");
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.choose(config.comboBox("protocolName"), "quiet");
+            GuiHarness.awaitChecked(config);
             GuiHarness.closeWith(config, "ok");
             GuiHarness.await("the dialog's answer", Duration.ofSeconds(20), () -> answer.get() != null);
             ConfigDialog.Result r = answer.get().orElseThrow();
@@ -189,7 +242,7 @@ class ConfigDialogTest {
             SwingUtilities.invokeLater(() -> values.set(new ProtocolDialog(null, quiet, checker).ask()));
             DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
-            protocol.button("protocol.ok").requireEnabled(DIALOG);
+            GuiHarness.awaitChecked(protocol);
             protocol.textBox("protocol.quiet.holdMs").requireText("1500");
             assertThat(protocol.textBox("protocol.quiet.holdMs").target().getToolTipText())
                     .contains("How long it keeps quiet", "[100, 60000]", "default 1500");
@@ -201,11 +254,10 @@ class ConfigDialogTest {
             assertThat(protocol.robot().finder().findAll(protocol.target(), c -> "protocol.beacon.periodMs"
                     .equals(c.getName()))).isEmpty();
 
-            protocol.textBox("protocol.quiet.holdMs").deleteText().enterText("50");
+            GuiHarness.fill(protocol.textBox("protocol.quiet.holdMs"), "50");
             GuiHarness.awaitText(protocol.label("protocol.message"), "quiet.holdMs: must be [100, 60000], got 50");
             protocol.button("protocol.ok").requireDisabled();
-            // set, not typed: a keystroke lost under a loaded Xvfb left a bad value and the dialog open (CI rehearsal)
-            protocol.textBox("protocol.quiet.holdMs").setText("2500");
+            GuiHarness.fill(protocol.textBox("protocol.quiet.holdMs"), "2500");
             GuiHarness.awaitText(protocol.label("protocol.message"), " "); // checked and accepted
             GuiHarness.closeWith(protocol, "protocol.ok");
             GuiHarness.await("the protocol dialog's answer", Duration.ofSeconds(20), () -> values.get() != null);
@@ -216,6 +268,52 @@ class ConfigDialogTest {
             assertThat(spec.protocol().parameters()).containsEntry("quiet.holdMs", "2500");
             assertThat(spec.medium().collisionCheckPeriod()).isEqualTo(Duration.ofMillis(100));
         }
+    }
+
+    /**
+     * On a busy machine a check takes seconds: OK pressed before it is back is kept and closes the dialog once the
+     * values pass; if they fail, the press is dropped and the message says why.
+     */
+    @Test
+    void anOkPressedWhileTheValuesAreStillBeingCheckedTakesEffectWhenTheyPass() throws Exception {
+        try (GuiHarness h = new GuiHarness(temp)) {
+            Robot robot = h.robot();
+            Path protocols = Files.createDirectories(temp.resolve("protocols"));
+            Files.move(PluginJars.build(temp.resolve("build"), "lab", "Gate", GATE), protocols.resolve("gate.jar"));
+            SettingsCheck checker = new SettingsCheck(Map.of(), protocols);
+            SettingsCheck.ProtocolChoice gate = SettingsCheck.choice(checker.catalog(), "gate", Map.of());
+            Path bad = temp.resolve("gate.bad");
+            Path good = temp.resolve("gate.good");
+
+            AtomicReference<Optional<ProtocolDialog.Result>> values = new AtomicReference<>();
+            SwingUtilities.invokeLater(() -> values.set(new ProtocolDialog(null, gate, checker).ask()));
+            DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
+                    .using(robot);
+            GuiHarness.awaitChecked(protocol); // no file named ("none"): checked at once
+
+            // the check now waits for the file
+            GuiHarness.fill(protocol.textBox("protocol.gate.file"), bad.toString());
+            pressUntilPending(protocol);
+            Files.writeString(bad, "x");
+            GuiHarness.awaitText(protocol.label("protocol.message"), "gate.file: " + bad + " is a bad one");
+            protocol.button("protocol.ok").requireDisabled();
+            assertThat(protocol.target().isShowing()).isTrue();
+
+            GuiHarness.fill(protocol.textBox("protocol.gate.file"), good.toString());
+            protocol.button("protocol.ok").requireEnabled();
+            pressUntilPending(protocol);
+            assertThat(values.get()).isNull();
+            Files.writeString(good, "x");
+            GuiHarness.await("the protocol dialog's answer", Duration.ofSeconds(60), () -> values.get() != null);
+            assertThat(values.get().orElseThrow().values()).containsEntry("gate.file", good.toString());
+        }
+    }
+
+    /** Presses OK until the dialog says it will close once its values pass. */
+    private static void pressUntilPending(DialogFixture protocol) throws InterruptedException {
+        JLabel message = protocol.label("protocol.message").target();
+        GuiHarness.clickUntil(protocol.button("protocol.ok"), "OK to be kept until the check is back",
+                () -> "checking… (OK as soon as the values pass)".equals(message.getText()));
     }
 
     /** Opens the configuration dialog (modal) off the test thread; its answer lands in the reference. */

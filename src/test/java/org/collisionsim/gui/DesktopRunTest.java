@@ -15,6 +15,7 @@ import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
 import org.assertj.swing.fixture.FrameFixture;
 import org.assertj.swing.fixture.JFileChooserFixture;
+import org.assertj.swing.fixture.JTextComponentFixture;
 import org.assertj.swing.timing.Timeout;
 import org.collisionsim.report.RunResult;
 import org.junit.jupiter.api.BeforeEach;
@@ -30,7 +31,6 @@ import org.junit.jupiter.api.parallel.ResourceLock;
 @ResourceLock(GuiHarness.ONE_FLIGHT_AT_A_TIME)
 class DesktopRunTest {
 
-    private static final Timeout DIALOG = Timeout.timeout(20, TimeUnit.SECONDS);
     private static final Timeout PHASE = Timeout.timeout(120, TimeUnit.SECONDS);
 
     @TempDir
@@ -48,25 +48,24 @@ class DesktopRunTest {
             new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
 
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-            config.textBox("speedup").deleteText().enterText("fast");
-            config.button("ok").requireDisabled();
+            GuiHarness.fill(config.textBox("speedup"), "fast");
             GuiHarness.awaitText(config.label("message"), "--speedup: not a number: 'fast'");
             config.button("ok").requireDisabled();
-            config.textBox("speedup").deleteText().enterText("15");
-            config.textBox("tileUrl").deleteText();
-            config.button("ok").requireEnabled(DIALOG);
+            GuiHarness.fill(config.textBox("speedup"), "15");
+            GuiHarness.fill(config.textBox("tileUrl"), "");
+            GuiHarness.awaitChecked(config);
             config.label("message").requireText(" ");
             config.comboBox("drones").requireSelection("2");
             GuiHarness.closeWith(config, "ok");
 
             DialogFixture protocol = WindowFinder.findDialog("protocol").withTimeout(60, TimeUnit.SECONDS)
                     .using(robot);
-            protocol.textBox("protocol.beacon.periodMs").deleteText().enterText("0");
-            protocol.button("protocol.ok").requireDisabled();
+            GuiHarness.fill(protocol.textBox("protocol.beacon.periodMs"), "0");
             GuiHarness.awaitText(protocol.label("protocol.message"), "beacon.periodMs: must be in [1, 86400000], got 0");
             protocol.button("protocol.ok").requireDisabled();
-            protocol.button("protocol.reset").click();
-            protocol.textBox("protocol.beacon.periodMs").requireText("200");
+            JTextComponentFixture period = protocol.textBox("protocol.beacon.periodMs");
+            GuiHarness.clickUntil(protocol.button("protocol.reset"), "the defaults back", () -> "200".equals(
+                    period.target().getText()));
             GuiHarness.closeWith(protocol, "protocol.ok");
 
             FrameFixture main = WindowFinder.findFrame("main").withTimeout(60, TimeUnit.SECONDS).using(robot);
@@ -74,10 +73,12 @@ class DesktopRunTest {
             main.button("exit").requireDisabled(); // the vehicles are booting
             main.button("takeOff").requireEnabled(PHASE);
             main.button("startTest").requireDisabled();
-            main.button("takeOff").click();
+            GuiHarness.clickUntil(main.button("takeOff"), "take-off to begin",
+                    () -> !main.button("takeOff").target().isEnabled());
             main.button("startTest").requireEnabled(PHASE);
             main.button("takeOff").requireDisabled();
-            main.button("startTest").click();
+            GuiHarness.clickUntil(main.button("startTest"), "the test to begin",
+                    () -> !main.button("startTest").target().isEnabled());
             assertThat(main.textBox("log").text()).contains("phase: test in progress");
 
             DialogFixture progress = WindowFinder.findDialog("progress").withTimeout(60, TimeUnit.SECONDS)
@@ -90,10 +91,9 @@ class DesktopRunTest {
             assertThat(results.table("results.table").rowCount()).isEqualTo(2);
             Path out = temp.resolve("saved");
             Files.createDirectories(out);
-            results.button("results.save").click();
-            JFileChooserFixture chooser = results.fileChooser(Timeout.timeout(10, TimeUnit.SECONDS));
+            JFileChooserFixture chooser = GuiHarness.openChooser(results, "results.save");
             chooser.selectFile(out.toFile());
-            chooser.approve();
+            GuiHarness.approve(chooser);
             GuiHarness.await("the results to be saved", Duration.ofSeconds(30),
                     () -> results.label("results.status").text().startsWith("saved to"));
 
@@ -112,8 +112,8 @@ class DesktopRunTest {
             assertThat(Files.readString(out.resolve("protocol-states.csv"))).startsWith("timeS,drone,state\n")
                     .contains(",1,NORMAL", ",2,NORMAL", "STAND_STILL");
 
-            main.button("exit").requireEnabled().click();
-            assertThat(h.exited.await(30, TimeUnit.SECONDS)).isTrue();
+            GuiHarness.clickUntil(main.button("exit").requireEnabled(), "the desktop to exit",
+                    () -> h.exited.getCount() == 0);
             // remembered for the next start
             assertThat(DesktopSettings.load(h.prefs).speedup()).isEqualTo("15");
         }
@@ -126,11 +126,11 @@ class DesktopRunTest {
         h.prefs.put("tileUrl", "");
         new Desktop(h.context).launch(Path.of("missions/thesis/2-head-on"));
         DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-        config.textBox("speedup").deleteText().enterText("15");
+        GuiHarness.fill(config.textBox("speedup"), "15");
         if (protocolOn) {
-            config.checkBox("protocolOn").check();
+            GuiHarness.setSelected(config.checkBox("protocolOn"), true);
         } else {
-            config.checkBox("protocolOn").uncheck();
+            GuiHarness.setSelected(config.checkBox("protocolOn"), false);
         }
         GuiHarness.closeWith(config, "ok");
         if (protocolOn) {
@@ -185,7 +185,8 @@ class DesktopRunTest {
                     .using(robot);
             assertThat(collision.optionPane().target().getMessage().toString())
                     .contains("Drones 1 and 2 collided", "the protocol was off", "Every drone lands");
-            collision.optionPane().okButton().click();
+            GuiHarness.clickUntil(collision.optionPane().okButton(), "the collision dialog to close",
+                    () -> !collision.target().isShowing());
 
             DialogFixture results = WindowFinder.findDialog("results").withTimeout(120, TimeUnit.SECONDS)
                     .using(robot);

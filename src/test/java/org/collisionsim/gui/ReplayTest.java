@@ -14,6 +14,7 @@ import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
 import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.fixture.JButtonFixture;
 import org.assertj.swing.fixture.JFileChooserFixture;
 import org.assertj.swing.timing.Timeout;
 import org.collisionsim.experiment.ExperimentListener;
@@ -69,14 +70,13 @@ class ReplayTest {
             assertThat(end).isGreaterThan(20);
             assertThat(GuiActionRunner.execute(() -> replay.map().collisionMarkCount())).isZero();
 
-            frame.comboBox("replay.speed").selectItem("50×");
-            frame.button("replay.play").requireText("Play").click();
-            frame.button("replay.play").requireText("Pause");
+            GuiHarness.choose(frame.comboBox("replay.speed"), "50×");
+            JButtonFixture play = frame.button("replay.play").requireText("Play");
+            GuiHarness.clickUntil(play, "the replay to play", () -> "Pause".equals(play.target().getText()));
             double before = GuiActionRunner.execute(replay::shownS);
             GuiHarness.await("the replay to move on", Duration.ofSeconds(20),
                     () -> GuiActionRunner.execute(replay::shownS) > before + 5);
-            frame.button("replay.play").click();
-            frame.button("replay.play").requireText("Play");
+            GuiHarness.clickUntil(play, "the replay to pause", () -> "Play".equals(play.target().getText()));
             double paused = GuiActionRunner.execute(replay::shownS);
             assertThat(GuiActionRunner.execute(replay::isPlaying)).isFalse();
             // a second at 50×: a replay still playing would have moved on by far more than a tick
@@ -126,13 +126,12 @@ class ReplayTest {
             Robot robot = h.robot();
             new Desktop(h.context).launch(null);
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
-            config.button("replay").click();
-            JFileChooserFixture chooser = config.fileChooser(Timeout.timeout(10, TimeUnit.SECONDS));
+            JFileChooserFixture chooser = GuiHarness.openChooser(config, "replay");
             chooser.selectFile(empty.toFile());
-            chooser.approve();
+            GuiHarness.approve(chooser);
             GuiHarness.await("the dialog's line", Duration.ofSeconds(20), () -> config.label("message").text()
                     .endsWith("not a results folder (no summary.json; `run` and the desktop's Save write one)"));
-            config.button("cancel").click();
+            GuiHarness.closeWith(config, "cancel");
             assertThat(h.exited.await(20, TimeUnit.SECONDS)).isTrue();
         }
     }
