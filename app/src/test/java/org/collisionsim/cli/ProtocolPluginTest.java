@@ -36,7 +36,6 @@ class ProtocolPluginTest {
             import java.util.LinkedHashMap;
             import java.util.List;
             import java.util.Map;
-            import org.collisionsim.api.InputException;
             import org.collisionsim.api.*;
 
             public final class Hello implements ProtocolFactory {

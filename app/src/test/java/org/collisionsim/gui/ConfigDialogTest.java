@@ -41,7 +41,6 @@ class ConfigDialogTest {
             import java.nio.file.Path;
             import java.util.List;
             import java.util.Map;
-            import org.collisionsim.api.InputException;
             import org.collisionsim.api.*;
 
             public final class Quiet implements ProtocolFactory {
@@ -79,8 +78,7 @@ class ConfigDialogTest {
             import java.nio.file.Path;
             import java.util.List;
             import java.util.Map;
-            import org.collisionsim.mission.InputException;
-            import org.collisionsim.protocol.*;
+            import org.collisionsim.api.*;
 
             public final class Gate implements ProtocolFactory {
                 static final List<Parameter> PARAMETERS = List.of(new Parameter("gate.file", "gate",
