@@ -97,7 +97,9 @@
               <parameter>
                 <breakBuildBasedOnSemanticVersioning>true</breakBuildBasedOnSemanticVersioning>
                 <breakBuildOnBinaryIncompatibleModifications>true</breakBuildOnBinaryIncompatibleModifications>
-                <breakBuildOnSourceIncompatibleModifications>true</breakBuildOnSourceIncompatibleModifications>
+                <!-- a method added to DroneContext or Radio breaks the source of their implementations only: the engine
+                     and the test kit, built with the API; a plug-in calls them -->
+                <breakBuildOnSourceIncompatibleModifications>false</breakBuildOnSourceIncompatibleModifications>
                 <onlyModified>true</onlyModified>
                 <skipHtmlReport>true</skipHtmlReport>
               </parameter>

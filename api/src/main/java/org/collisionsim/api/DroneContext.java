@@ -1,8 +1,10 @@
 package org.collisionsim.api;
 
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CompletionStage;
+import java.util.random.RandomGenerator;
 
 /**
  * What the engine gives the protocol on one drone: its drone's state, the simulation clock, a radio, timers and
@@ -11,6 +13,28 @@ import java.util.concurrent.CompletionStage;
 public interface DroneContext {
 
     int droneId();
+
+    /** How many drones fly in the run: their ids are 1 to this. @since 1.1.0 */
+    int droneCount();
+
+    /** The horizontal speed this drone's mission is planned at (the scenario's speeds file), in m/s. @since 1.1.0 */
+    double plannedSpeedMps();
+
+    /**
+     * This drone's random numbers, seeded from the run's seed ({@code --seed}) and the drone's id: a protocol that
+     * draws only from it (in its callbacks) repeats to the byte, and another seed gives another draw. @since 1.1.0
+     */
+    RandomGenerator random();
+
+    /**
+     * A file of the protocol's own among the run's results, {@code protocol-files/drone-<id>/<fileName>} in the
+     * results folder (the folder is made; the file is the protocol's to write, best in {@code testFinished}).
+     *
+     * @param fileName a plain name: letters, digits, '.', '-' and '_', not starting with '.'
+     * @throws IllegalArgumentException for any other name
+     * @since 1.1.0
+     */
+    Path resultFile(String fileName);
 
     /** The simulation clock, nanoseconds since the start of the run. */
     long nowNanos();

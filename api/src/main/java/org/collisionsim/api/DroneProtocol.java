@@ -22,6 +22,14 @@ public interface DroneProtocol {
     default void testFinished() {
     }
 
+    /**
+     * Its drone landed and disarmed during the test (at the end of its mission, or after a landing the protocol or
+     * the engine ordered): a good moment to stop its timers, since nothing of the drone's flight is left. The
+     * radio still works until the test ends. @since 1.1.0
+     */
+    default void landed() {
+    }
+
     /** Whether it holds its drone out of its mission now: a drone standing still is then no stall. */
     default boolean holding() {
         return false;

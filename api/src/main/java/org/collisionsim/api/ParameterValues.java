@@ -38,4 +38,9 @@ public final class ParameterValues {
     public Duration millis(String key) {
         return Duration.ofMillis(integer(key));
     }
+
+    /** A {@link Parameter.Type#BOOLEAN} value. @since 1.1.0 */
+    public boolean flag(String key) {
+        return Boolean.parseBoolean(text(key));
+    }
 }

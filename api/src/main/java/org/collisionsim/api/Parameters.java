@@ -104,6 +104,10 @@ public final class Parameters {
         switch (p.type()) {
             case TEXT:
                 return null;
+            case BOOLEAN:
+                return raw.equals("true") || raw.equals("false") ? null : "must be true or false, got " + raw;
+            case CHOICE:
+                return p.choices().contains(raw) ? null : "must be " + p.range() + ", got " + raw;
             case DECIMAL:
                 try {
                     v = Double.parseDouble(raw);

@@ -98,6 +98,9 @@ final class DroneNode implements DroneListener {
             landedNanos = now;
             landedVehicleMs = drone.telemetry().vehicleBootMs();
             listener.event("drone " + id + " landed and disarmed", now / 1e9);
+            if (protocol != null) {
+                protocol.landed();
+            }
         }
     }
 

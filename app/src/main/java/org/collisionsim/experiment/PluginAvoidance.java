@@ -32,6 +32,7 @@ public final class PluginAvoidance implements Avoidance {
     private final SimScheduler scheduler;
     private final Utm utm;
     private final Map<Integer, List<MissionItem>> uploads;
+    private final PluginRun run;
     private final ExperimentListener listener;
     private final CallbackWatchdog watchdog;
     /** Where each drone's protocol lives (its node's {@code protocol}); empty until {@link #start}. */
@@ -41,15 +42,18 @@ public final class PluginAvoidance implements Avoidance {
     /**
      * @param medium  where the radios meet (the in-memory medium), or null when the protocol uses no radio
      * @param uploads the mission each drone flies, as uploaded (seq 0 home), by drone id
+     * @param run     what every drone's protocol may know of the run
      * @param watchdog watches the plug-in's callbacks; its owner closes it
      */
     PluginAvoidance(Protocol protocol, RadioMedium medium, SimScheduler scheduler, Utm utm,
-                    Map<Integer, List<MissionItem>> uploads, ExperimentListener listener, CallbackWatchdog watchdog) {
+                    Map<Integer, List<MissionItem>> uploads, PluginRun run, ExperimentListener listener,
+                    CallbackWatchdog watchdog) {
         this.protocol = protocol;
         this.medium = medium;
         this.scheduler = scheduler;
         this.utm = utm;
         this.uploads = Map.copyOf(uploads);
+        this.run = run;
         this.listener = listener;
         this.watchdog = watchdog;
     }
@@ -84,7 +88,7 @@ public final class PluginAvoidance implements Avoidance {
                 Drone d = node.drone;
                 RadioMedium.DroneRadio radio = medium == null ? null : medium.open(d.id(),
                         PluginDrone.position(d, utm));
-                PluginDrone p = new PluginDrone(d, uploads.get(d.id()), utm, scheduler, radio, listener, watchdog,
+                PluginDrone p = new PluginDrone(d, run, uploads.get(d.id()), utm, scheduler, radio, listener, watchdog,
                         protocol.name(), why -> failed(node, why));
                 node.protocol = p;
                 p.call("start", () -> {

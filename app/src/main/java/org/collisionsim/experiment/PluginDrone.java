@@ -1,11 +1,16 @@
 package org.collisionsim.experiment;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.ByteBuffer;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.SplittableRandom;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.CompletionStage;
@@ -13,6 +18,8 @@ import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeoutException;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
+import java.util.random.RandomGenerator;
+import java.util.regex.Pattern;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.api.GeoPoint;
 import org.collisionsim.geo.Utm;
@@ -53,7 +60,13 @@ final class PluginDrone implements DroneContext {
         }
     };
 
+    /** Mixed with the run's seed and the drone's id for the protocol's random numbers, apart from the link's. */
+    private static final long PROTOCOL_STREAM = 0x5DEECE66DL;
+    private static final Pattern PLAIN_NAME = Pattern.compile("[A-Za-z0-9_-][A-Za-z0-9._-]*");
+
     private final Drone drone;
+    private final PluginRun run;
+    private final RandomGenerator random;
     private final Utm utm;
     private final List<Waypoint> mission;
     private final int missionItems;
@@ -87,10 +100,13 @@ final class PluginDrone implements DroneContext {
     private boolean emergencyLanded;
 
     /** @param radio null for a protocol without one */
-    PluginDrone(Drone drone, List<MissionItem> upload, Utm utm, SimScheduler scheduler, RadioMedium.DroneRadio radio,
-                ExperimentListener listener, CallbackWatchdog watchdog, String protocolName,
-                Consumer<String> onFailure) {
+    PluginDrone(Drone drone, PluginRun run, List<MissionItem> upload, Utm utm, SimScheduler scheduler,
+                RadioMedium.DroneRadio radio, ExperimentListener listener, CallbackWatchdog watchdog,
+                String protocolName, Consumer<String> onFailure) {
         this.drone = drone;
+        this.run = run;
+        // a golden-ratio step per id keeps the drones' streams apart for any seed
+        this.random = new SplittableRandom(run.seed() ^ PROTOCOL_STREAM ^ (0x9E3779B97F4A7C15L * drone.id()));
         this.utm = utm;
         this.scheduler = scheduler;
         this.radio = radio;
@@ -187,6 +203,45 @@ final class PluginDrone implements DroneContext {
     @Override
     public int droneId() {
         return drone.id();
+    }
+
+    @Override
+    public int droneCount() {
+        return run.droneCount();
+    }
+
+    @Override
+    public double plannedSpeedMps() {
+        return run.plannedSpeedsMps().getOrDefault(drone.id(), Double.NaN);
+    }
+
+    @Override
+    public RandomGenerator random() {
+        return random;
+    }
+
+    @Override
+    public Path resultFile(String fileName) {
+        if (!PLAIN_NAME.matcher(fileName).matches()) {
+            throw new IllegalArgumentException("not a plain file name: '" + fileName + "'");
+        }
+        if (run.outDir() == null) {
+            throw new IllegalStateException("this run keeps no results");
+        }
+        Path dir = run.outDir().resolve("protocol-files").resolve("drone-" + drone.id());
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot make " + dir + ": " + e.getMessage(), e);
+        }
+        return dir.resolve(fileName);
+    }
+
+    /** The drone landed and disarmed during the test: the protocol's hook. */
+    void landed() {
+        if (instance != null) {
+            call("landed", () -> instance.landed());
+        }
     }
 
     @Override

@@ -2,6 +2,8 @@ package org.collisionsim.experiment;
 
 import java.io.IOException;
 import java.time.Duration;
+import java.util.HashMap;
+import java.util.Map;
 import java.util.SplittableRandom;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.avoidance.CollisionCheck;
@@ -57,10 +59,18 @@ final class RunAssembly implements AutoCloseable {
         RadioMedium medium = spec.protocol().usesRadio() ? new MemoryMedium(exchange, loop) : null;
         Utm utm = Utm.containing(spec.scenario().mission(1).start());
         Avoidance avoidance = new PluginAvoidance(spec.protocol(), medium, loop, utm,
-                Runner.uploads(spec.scenario(), spec.experiment().drones()), listener, watchdog);
+                Runner.uploads(spec.scenario(), spec.experiment().drones()), pluginRun(spec), listener, watchdog);
         experiment = new Experiment(spec.scenario(), spec.experiment(), loop, backend, controller, avoidance,
                 CollisionCheck.of(spec.medium()), spec.medium().collisionCheckPeriod(), spec.collisions(), listener,
                 control);
+    }
+
+    private static PluginRun pluginRun(RunSpec spec) {
+        Map<Integer, Double> speeds = new HashMap<>();
+        for (int id = 1; id <= spec.experiment().drones(); id++) {
+            speeds.put(id, spec.scenario().speedMps(id));
+        }
+        return new PluginRun(spec.experiment().drones(), speeds, spec.experiment().seed(), spec.outDir());
     }
 
     /** What a spec asks that no run can give, refused before anything starts. */

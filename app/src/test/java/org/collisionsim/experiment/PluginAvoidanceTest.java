@@ -23,8 +23,8 @@ class PluginAvoidanceTest {
         try (EventLoop loop = EventLoop.virtual(); CallbackWatchdog watchdog = new CallbackWatchdog()) {
             PluginAvoidance avoidance = new PluginAvoidance(ProtocolCatalog.builtIn().find("thesis").configure(null),
                     new MemoryMedium(new BeaconExchange(new Unrestricted(), new SplittableRandom(1)), loop), loop,
-                    Utm.containing(home), Map.of(1, List.of(MissionItem.waypoint(home))), ExperimentListener.SILENT,
-                    watchdog);
+                    Utm.containing(home), Map.of(1, List.of(MissionItem.waypoint(home))),
+                    new PluginRun(1, Map.of(1, 10.0), 1, null), ExperimentListener.SILENT, watchdog);
 
             assertThat(avoidance.stats(1, loop.nanos())).isEqualTo(DroneStats.NONE);
             assertThat(avoidance.isHolding(1)).isFalse();

@@ -13,6 +13,7 @@ import org.collisionsim.api.DroneStats;
 import org.collisionsim.api.Overlay;
 import org.collisionsim.api.OwnState;
 import org.collisionsim.api.ProtocolView;
+import org.collisionsim.api.Timer;
 import org.collisionsim.api.UtmPoint;
 
 /** The protocol on one drone. Every method runs on the run's loop thread, one at a time: no locks needed. */
@@ -28,6 +29,7 @@ final class Neighbours implements DroneProtocol {
     private long nearNanos;
     private long encounters;
     private long sent;
+    private Timer hellos;
 
     Neighbours(DroneContext drone, Duration period, double nearM) {
         this.drone = drone;
@@ -38,7 +40,13 @@ final class Neighbours implements DroneProtocol {
     @Override
     public void testStarted() {
         since = drone.nowNanos();
-        drone.every(period, this::tick);
+        hellos = drone.every(period, this::tick);
+    }
+
+    /** Its flight is over: no more hellos (the others may still be flying). */
+    @Override
+    public void landed() {
+        hellos.cancel();
     }
 
     private void tick() {

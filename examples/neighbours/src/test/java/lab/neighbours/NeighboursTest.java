@@ -26,13 +26,16 @@ class NeighboursTest {
             swarm.drone(1).placeAt(at(10 * s), 10, 0, "AUTO");
             swarm.advance(Duration.ofSeconds(1));
         }
+        swarm.land(2); // its flight is over: it says no more hellos
+        swarm.advance(Duration.ofSeconds(10));
         Map<Integer, DroneStats> stats = swarm.finishTest();
+        assertEquals(81L, stats.get(2).counters().get("hellosSent"));
         for (int id = 1; id <= 2; id++) {
             assertEquals(1L, stats.get(id).counters().get("encounters"), "drone " + id + "'s encounters");
         }
         // drone 1 hears drone 2's hello of the same second; the 300 m of overlap last 30 s, give or take a tick
         assertEquals(30, stats.get(1).stateTimesS().get("NEAR"), 1.0);
-        assertEquals(81L, stats.get(1).counters().get("hellosSent"));
+        assertEquals(91L, stats.get(1).counters().get("hellosSent"));
         assertEquals(List.of("drone 1: another drone is near"), swarm.drone(1).logLines());
     }
 

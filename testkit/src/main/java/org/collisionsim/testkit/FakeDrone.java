@@ -1,10 +1,16 @@
 package org.collisionsim.testkit;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.SplittableRandom;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionStage;
+import java.util.random.RandomGenerator;
 import org.collisionsim.api.DroneContext;
 import org.collisionsim.api.GeoPoint;
 import org.collisionsim.api.OrderOutcome;
@@ -43,6 +49,10 @@ public final class FakeDrone implements DroneContext {
     private int missionItems;
     private long testStartNanos = -1;
     private OrderOutcome answer = OrderOutcome.DONE;
+    private int droneCount = 1;
+    private double plannedSpeedMps = 10;
+    private RandomGenerator random;
+    private Path resultsDir;
 
     /**
      * Drone {@code id} at {@code origin} (its home, and the projection's centre), landed and disarmed in STABILIZE,
@@ -54,11 +64,68 @@ public final class FakeDrone implements DroneContext {
         this.origin = origin;
         this.radio = radio;
         this.state = new OwnState(clock.nowNanos(), origin, toUtm(origin), 0, 0, 0, "STABILIZE", false, 0);
+        this.random = new SplittableRandom(id);
     }
 
     @Override
     public int droneId() {
         return id;
+    }
+
+    @Override
+    public int droneCount() {
+        return droneCount;
+    }
+
+    /** How many drones the run has (1 unless set; a {@link Swarm} sets its size). */
+    public void setDroneCount(int n) {
+        droneCount = n;
+    }
+
+    @Override
+    public double plannedSpeedMps() {
+        return plannedSpeedMps;
+    }
+
+    /** The mission's planned speed (10 m/s unless set). */
+    public void setPlannedSpeedMps(double speedMps) {
+        plannedSpeedMps = speedMps;
+    }
+
+    @Override
+    public RandomGenerator random() {
+        return random;
+    }
+
+    /** Seeds the drone's random numbers (by default with its id), as the engine does from the run's seed. */
+    public void seedRandom(long seed) {
+        random = new SplittableRandom(seed);
+    }
+
+    /**
+     * A file under {@code resultsDir}/protocol-files/drone-&lt;id&gt;/, as the engine places it in the run's results;
+     * {@link #setResultsDir} first.
+     */
+    @Override
+    public Path resultFile(String fileName) {
+        if (!fileName.matches("[A-Za-z0-9_-][A-Za-z0-9._-]*")) {
+            throw new IllegalArgumentException("not a plain file name: '" + fileName + "'");
+        }
+        if (resultsDir == null) {
+            throw new IllegalStateException("no results folder: setResultsDir first");
+        }
+        Path dir = resultsDir.resolve("protocol-files").resolve("drone-" + id);
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return dir.resolve(fileName);
+    }
+
+    /** Where {@link #resultFile} puts the protocol's files (a test's temporary folder). */
+    public void setResultsDir(Path dir) {
+        resultsDir = dir;
     }
 
     @Override

@@ -10,6 +10,7 @@ import org.collisionsim.api.Datagram;
 import org.collisionsim.api.DroneProtocol;
 import org.collisionsim.api.DroneStats;
 import org.collisionsim.api.GeoPoint;
+import org.collisionsim.api.OwnState;
 import org.collisionsim.api.Protocol;
 
 /**
@@ -47,6 +48,7 @@ public final class Swarm {
             FakeRadio radio = new FakeRadio(payload -> broadcast(sender, payload));
             FakeDrone d = new FakeDrone(sender, clock, origin, radio);
             d.placeAt(positions.get(i), 0, 0, "STABILIZE");
+            d.setDroneCount(positions.size());
             radios.add(radio);
             drones.add(d);
         }
@@ -77,6 +79,15 @@ public final class Swarm {
         requireStarted();
         drones.forEach(d -> d.setTestStartNanos(clock.nowNanos()));
         onDrone.forEach(DroneProtocol::testStarted);
+    }
+
+    /** Drone {@code id} landed and disarmed: its protocol's {@code landed()}, as the engine calls it. */
+    public void land(int id) {
+        requireStarted();
+        FakeDrone d = drone(id);
+        d.setState(new OwnState(clock.nowNanos(), d.state().position(), d.state().utm(), 0, 0,
+                d.state().headingDeg(), "LAND", false, d.state().currentWaypoint()));
+        onDrone.get(id - 1).landed();
     }
 
     /** Moves simulated time on, running the timers and order outcomes due. */
