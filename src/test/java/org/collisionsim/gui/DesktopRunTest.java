@@ -4,9 +4,15 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import java.awt.AWTEvent;
+import java.awt.Toolkit;
+import java.awt.event.AWTEventListener;
+import java.awt.event.WindowEvent;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import org.assertj.swing.core.Robot;
@@ -212,10 +218,23 @@ class DesktopRunTest {
             GuiHarness.await("the test to be under way", Duration.ofSeconds(120), () -> GuiActionRunner.execute(
                     () -> window.lastSnapshot() != null && window.lastSnapshot().testTimeS() > 20));
 
-            main.close();
-            WindowFinder.findDialog("shutdown").withTimeout(10, TimeUnit.SECONDS).using(robot);
-            assertThat(h.exited.await(90, TimeUnit.SECONDS)).as("the window closed once the vehicles stopped")
-                    .isTrue();
+            // the shutdown dialog closes by itself once every drone has landed, which at speed-up 15 can be over
+            // before a finder polling a loaded machine sees it: its opening is recorded instead
+            Set<String> opened = ConcurrentHashMap.newKeySet();
+            AWTEventListener openings = e -> {
+                if (e.getID() == WindowEvent.WINDOW_OPENED) {
+                    opened.add(String.valueOf(((WindowEvent) e).getWindow().getName()));
+                }
+            };
+            Toolkit.getDefaultToolkit().addAWTEventListener(openings, AWTEvent.WINDOW_EVENT_MASK);
+            try {
+                main.close();
+                assertThat(h.exited.await(90, TimeUnit.SECONDS)).as("the window closed once the vehicles stopped")
+                        .isTrue();
+            } finally {
+                Toolkit.getDefaultToolkit().removeAWTEventListener(openings);
+            }
+            assertThat(opened).as("windows opened after the close box").contains("shutdown");
             RunResult r = result.get();
             assertThat(r.outcome()).isEqualTo("interrupted");
             assertThat(r.abortReason()).isEqualTo("window closed");
