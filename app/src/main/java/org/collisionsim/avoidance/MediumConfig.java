@@ -11,6 +11,9 @@ import org.collisionsim.api.Parameters;
 
 /**
  * The engine's part of a run's configuration (SPEC §8): how actual collisions are judged. Its keys ({@link Parameters#MEDIUM}) may stand in any protocol's properties file.
+ *
+ * @param collisionDistanceM the radius of each drone's collision cylinder ({@code collision.distanceM})
+ * @param collisionAltitudeM its half-height ({@code collision.altitudeM})
  */
 public record MediumConfig(Duration collisionCheckPeriod, double collisionDistanceM,
                            double collisionAltitudeM) {

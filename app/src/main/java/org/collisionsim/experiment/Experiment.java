@@ -20,6 +20,7 @@ import java.util.function.Predicate;
 import java.util.function.Supplier;
 import java.util.stream.Collectors;
 import org.collisionsim.avoidance.CollisionCheck;
+import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.clock.EventLoop;
 import org.collisionsim.clock.SimClock;
 import org.collisionsim.clock.SimScheduler;
@@ -72,8 +73,8 @@ public final class Experiment {
     private final VehicleBackend backend;
     private final MavController controller;
     private final Avoidance avoidance;
+    private final MediumConfig medium;
     private final CollisionCheck collisionCheck;
-    private final Duration collisionCheckPeriod;
     private final CollisionPolicy collisionPolicy;
     private final ExperimentListener listener;
     private final RunControl control;
@@ -91,8 +92,7 @@ public final class Experiment {
     private List<Long> startDelays;
 
     public Experiment(Scenario scenario, ExperimentConfig config, EventLoop loop, VehicleBackend backend, MavController controller, Avoidance avoidance,
-                      CollisionCheck collisionCheck, Duration collisionCheckPeriod,
-                      CollisionPolicy collisionPolicy, ExperimentListener listener, RunControl control) {
+                      MediumConfig medium, CollisionPolicy collisionPolicy, ExperimentListener listener, RunControl control) {
         if (config.drones() < 1 || config.drones() > scenario.droneCount()) {
             throw new IllegalArgumentException("drones must be 1.." + scenario.droneCount());
         }
@@ -104,8 +104,8 @@ public final class Experiment {
         this.backend = backend;
         this.controller = controller;
         this.avoidance = avoidance;
-        this.collisionCheck = collisionCheck;
-        this.collisionCheckPeriod = collisionCheckPeriod;
+        this.medium = medium;
+        this.collisionCheck = CollisionCheck.of(medium);
         this.collisionPolicy = collisionPolicy;
         this.listener = listener;
         this.control = control;
@@ -157,7 +157,7 @@ public final class Experiment {
             enter(Phase.TEST_IN_PROGRESS);
             testStartNanos = clock.nanos();
             fleet.forEach(r -> r.testStarted(testStartNanos));
-            collisionTask = scheduler.every(collisionCheckPeriod, this::checkCollisions);
+            collisionTask = scheduler.every(medium.collisionCheckPeriod(), this::checkCollisions);
             stateTask = scheduler.every(STATE_SAMPLE, this::sampleStates);
             awaitCommands("start", r -> afterStartDelay(r, () -> r.drone.action().startMission(r.speedMps, 1)));
             fleet.forEach(r -> r.progressed(clock.nanos())); // waiting for its start is no stall
@@ -233,10 +233,9 @@ public final class Experiment {
                     s.mode().name(), s.armed(), s.currentWaypoint(), r.lastMissionSeq + 2, r.waypointsReached(),
                     r.landed(), avoidance.view(r.id, now)));
         }
-        double minSep = collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM)
-                .orElse(Double.NaN);
         listener.snapshot(new FleetSnapshot(now / 1e9, testStartNanos < 0 ? Double.NaN : testTimeS(now), phase,
-                drones, collisions, minSep, loop.isPaced() ? loop.pacing() : null));
+                drones, collisions, metres(collisionCheck.minimumSeparation()),
+                loop.isPaced() ? loop.pacing() : null));
     }
 
     /** Each drone's protocol state over the test, sampled as the desktop's map shows it (protocol-states.csv). */
@@ -416,11 +415,10 @@ public final class Experiment {
         List<CollisionCheck.Collision> found = collisionCheck.check(positions, clock.nanos());
         for (CollisionCheck.Collision c : found) {
             if (collided.add(List.of(c.droneA(), c.droneB()))) {
-                CollisionRecord record = new CollisionRecord(c.droneA(), c.droneB(), testTimeS(c.atNanos()),
-                        Math.hypot(c.horizontalM(), c.altitudeDiffM()));
+                CollisionRecord record = CollisionRecord.of(c.droneA(), c.droneB(), testTimeS(c.atNanos()),
+                        c.horizontalM(), c.verticalM());
                 collisions.add(record);
-                event(String.format(Locale.ROOT, "COLLISION between drones %d and %d (%.1f m)",
-                        record.droneA(), record.droneB(), record.distanceM()));
+                event(record.describe());
             }
         }
     }
@@ -537,8 +535,8 @@ public final class Experiment {
                     avoidance.emergencyLanded(r.id), r.track(), stats.counters(), avoidance.failure(r.id),
                     r.drone.resends()));
         }
-        List<CollisionRecord> reported = collisions.stream().map(c -> new CollisionRecord(c.droneA(), c.droneB(),
-                c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0), c.distanceM())).toList();
+        List<CollisionRecord> reported = collisions.stream()
+                .map(c -> c.atTimeS(c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0))).toList();
         Outcome outcome = Outcome.of(interrupted, abortReason != null, !collisions.isEmpty(),
                 collisionPolicy == CollisionPolicy.STOP || avoidance.avoidsCollisions());
         Map<String, String> configuration = describe();
@@ -551,8 +549,13 @@ public final class Experiment {
         return new RunResult(scenario.name(), backend.name(), avoidance.name(),
                 config.virtual() ? Double.NaN : config.speedup(), config.seed(),
                 outcome.label(), abortReason, testEnd, drones, reported,
-                collisionCheck.minimumSeparation().map(CollisionCheck.Separation::distance3dM).orElse(Double.NaN),
+                metres(collisionCheck.minimumSeparation()), metres(collisionCheck.minimumHorizontalSeparation()),
+                metres(collisionCheck.minimumVerticalSeparation()),
                 avoidance.beaconStats(), configuration, warnings, loop.isPaced() ? loop.pacing() : null);
+    }
+
+    private static double metres(Optional<CollisionCheck.Separation> s) {
+        return s.map(CollisionCheck.Separation::distanceM).orElse(Double.NaN);
     }
 
     private Map<String, String> describe() {
@@ -560,6 +563,8 @@ public final class Experiment {
         configuration.put("scenario", ReportPaths.shown(scenario.folder()));
         configuration.put("backend", backend.name());
         configuration.put("collisions", collisionPolicy.name().toLowerCase(Locale.ROOT));
+        // the engine's, whatever the protocol (its own file may set them): without them a run cannot be repeated
+        configuration.putAll(medium.toProperties());
         configuration.putAll(config.describe());
         if (!config.startJitter().isZero()) {
             configuration.put("startDelaysS", startDelaysNanos().stream()

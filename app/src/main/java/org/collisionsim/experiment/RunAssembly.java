@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.time.Duration;
 import java.util.SplittableRandom;
 import org.collisionsim.avoidance.BeaconExchange;
-import org.collisionsim.avoidance.CollisionCheck;
 import org.collisionsim.clock.EventLoop;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.mavlink.MavController;
@@ -59,8 +58,7 @@ final class RunAssembly implements AutoCloseable {
         Avoidance avoidance = new PluginAvoidance(spec.protocol(), medium, loop, utm,
                 Runner.uploads(spec.scenario(), spec.experiment().drones()), listener, watchdog);
         experiment = new Experiment(spec.scenario(), spec.experiment(), loop, backend, controller, avoidance,
-                CollisionCheck.of(spec.medium()), spec.medium().collisionCheckPeriod(), spec.collisions(), listener,
-                control);
+                spec.medium(), spec.collisions(), listener, control);
     }
 
     /** What a spec asks that no run can give, refused before anything starts. */

@@ -276,8 +276,8 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
 
     /** The collision dialog (fig. 20): which drones collided; every drone lands. */
     private void collision(CollisionRecord c) {
-        String text = String.format(Locale.ROOT, "Drones %d and %d collided at %.1f s (%.1f m apart): %s "
-                        + "Every drone lands.", c.droneA(), c.droneB(), c.timeS(), c.distanceM(),
+        String text = String.format(Locale.ROOT, "Drones %d and %d collided at %.1f s (%s): %s "
+                        + "Every drone lands.", c.droneA(), c.droneB(), c.timeS(), c.separation(),
                 checked.protocolOn() ? "the collision avoidance protocol failed." : "the protocol was off.");
         line("collision: " + text);
         JOptionPane pane = new JOptionPane(text, JOptionPane.ERROR_MESSAGE);

@@ -166,12 +166,12 @@ public final class ReportWriter {
             n.putArray("drones").add(c.droneA()).add(c.droneB());
             n.put("timeS", round(c.timeS()));
             n.put("distanceM", round(c.distanceM()));
+            putRounded(n, "horizontalM", c.horizontalM());
+            putRounded(n, "verticalM", c.verticalM());
         }
-        if (Double.isNaN(r.minSeparationM())) {
-            root.putNull("minSeparationM");
-        } else {
-            root.put("minSeparationM", round(r.minSeparationM()));
-        }
+        putRounded(root, "minSeparationM", r.minSeparationM());
+        putRounded(root, "minHorizontalSeparationM", r.minHorizontalSeparationM());
+        putRounded(root, "minVerticalSeparationM", r.minVerticalSeparationM());
         ObjectNode beacons = root.putObject("beacons");
         beacons.put("sent", r.beacons().sent());
         beacons.put("delivered", r.beacons().delivered());
@@ -182,8 +182,8 @@ public final class ReportWriter {
         if (!channel.isEmpty()) {
             beacons.put("lostByCollision", channel.lostByCollision());
             beacons.put("deferred", channel.deferred());
-            putMs(beacons, "meanLatencyMs", channel.meanLatencyMs());
-            putMs(beacons, "maxLatencyMs", channel.maxLatencyMs());
+            putRounded(beacons, "meanLatencyMs", channel.meanLatencyMs());
+            putRounded(beacons, "maxLatencyMs", channel.maxLatencyMs());
             ArrayNode perDrone = beacons.putArray("channel");
             for (ChannelCounters c : channel.perDrone()) {
                 perDrone.addObject().put("drone", c.node()).put("sent", c.sent()).put("received", c.received())
@@ -233,13 +233,14 @@ public final class ReportWriter {
         }
         List<CollisionRecord> collisions = new ArrayList<>();
         for (JsonNode c : r.path("collisions")) {
+            // horizontalM and verticalM are NaN in results written before they were recorded
             collisions.add(new CollisionRecord(c.path("drones").path(0).asInt(), c.path("drones").path(1).asInt(),
-                    c.path("timeS").asDouble(), c.path("distanceM").asDouble()));
+                    c.path("timeS").asDouble(), c.path("distanceM").asDouble(), number(c.path("horizontalM")),
+                    number(c.path("verticalM"))));
         }
         JsonNode b = r.path("beacons");
         Map<String, String> configuration = new LinkedHashMap<>();
         r.path("configuration").fields().forEachRemaining(e -> configuration.put(e.getKey(), e.getValue().asText()));
-        JsonNode minSep = r.path("minSeparationM");
         List<String> warnings = new ArrayList<>();
         r.path("warnings").forEach(w -> warnings.add(w.asText()));
         JsonNode p = r.path("pacing");
@@ -248,7 +249,8 @@ public final class ReportWriter {
         return new RunResult(r.path("scenario").asText(), r.path("backend").asText(), r.path("protocol").asText(),
                 r.path("speedup").isNumber() ? r.path("speedup").asDouble() : Double.NaN, r.path("seed").asLong(), r.path("outcome").asText(),
                 r.hasNonNull("abortReason") ? r.get("abortReason").asText() : null, r.path("testDurationS").asDouble(),
-                drones, collisions, minSep.isNumber() ? minSep.asDouble() : Double.NaN,
+                drones, collisions, number(r.path("minSeparationM")), number(r.path("minHorizontalSeparationM")),
+                number(r.path("minVerticalSeparationM")),
                 new BeaconStats(b.path("sent").asLong(), b.path("delivered").asLong(), b.path("lostByModel").asLong(),
                         b.path("malformed").asLong(), b.path("foreign").asLong(), channel(b)),
                 configuration, warnings, pacing);
@@ -270,19 +272,21 @@ public final class ReportWriter {
                     b.path("toM").isNumber() ? b.path("toM").asDouble() : Double.POSITIVE_INFINITY,
                     b.path("attempts").asLong(), b.path("delivered").asLong()));
         }
-        return new ChannelReport(perDrone, byDistance, ms(beacons.path("meanLatencyMs")),
-                ms(beacons.path("maxLatencyMs")));
+        return new ChannelReport(perDrone, byDistance, number(beacons.path("meanLatencyMs")),
+                number(beacons.path("maxLatencyMs")));
     }
 
-    private static void putMs(ObjectNode n, String key, double ms) {
-        if (Double.isNaN(ms)) {
+    /** A figure rounded to 3 decimals, or null when there is none (NaN). */
+    private static void putRounded(ObjectNode n, String key, double v) {
+        if (Double.isNaN(v)) {
             n.putNull(key);
         } else {
-            n.put(key, round(ms));
+            n.put(key, round(v));
         }
     }
 
-    private static double ms(JsonNode n) {
+    /** A figure, NaN when null or absent (a field older results do not have). */
+    private static double number(JsonNode n) {
         return n.isNumber() ? n.asDouble() : Double.NaN;
     }
 

@@ -14,13 +14,19 @@ import java.util.Map;
  * @param abortReason    why it was aborted, or null
  * @param testDurationS  from the start of the test to the last landing (or to the end of the run)
  * @param minSeparationM smallest 3D distance between any two drones during the test (NaN with one drone)
+ * @param minHorizontalSeparationM smallest horizontal distance between two drones closer than the collision
+ *                       cylinder's half-height vertically (NaN if none were; also in older results)
+ * @param minVerticalSeparationM smallest vertical distance between two drones closer than the cylinder's radius
+ *                       horizontally (NaN if none were; also in older results); below the half-height, or the
+ *                       horizontal one below the radius, exactly when the run had a collision
  * @param configuration  every value used, so the run can be repeated
  * @param warnings       what went wrong without ending the run (an event that threw, a slow vehicle), in order
  * @param pacing         how a paced run kept to its speed-up; null on virtual time
  */
 public record RunResult(String scenario, String backend, String protocol, double speedup, long seed, String outcome,
                         String abortReason, double testDurationS, List<DroneResult> drones,
-                        List<CollisionRecord> collisions, double minSeparationM, BeaconStats beacons,
+                        List<CollisionRecord> collisions, double minSeparationM, double minHorizontalSeparationM,
+                        double minVerticalSeparationM, BeaconStats beacons,
                         Map<String, String> configuration, List<String> warnings, EventLoop.Pacing pacing) {
 
     public RunResult {

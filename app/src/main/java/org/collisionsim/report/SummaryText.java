@@ -20,8 +20,12 @@ public final class SummaryText {
         sb.append(line("protocol", r.protocol()));
         sb.append(line("outcome", r.outcome() + (r.abortReason() == null ? "" : " (" + r.abortReason() + ")")));
         sb.append(line("test duration", minSec(r.testDurationS())));
-        sb.append(line("minimum separation",
-                Double.isNaN(r.minSeparationM()) ? "n/a" : String.format(Locale.ROOT, "%.1f m", r.minSeparationM())));
+        sb.append(line("minimum separation", metres(r.minSeparationM())));
+        // how close the collision volumes came, each way (n/a: no such pair, or results older than these figures)
+        sb.append(line("  horizontal", metres(r.minHorizontalSeparationM())
+                + " (of drones closer than collision.altitudeM vertically)"));
+        sb.append(line("  vertical", metres(r.minVerticalSeparationM())
+                + " (of drones closer than collision.distanceM horizontally)"));
         if (r.pacing() != null) {
             sb.append(line("pacing", r.pacing().describe()));
         }
@@ -49,8 +53,7 @@ public final class SummaryText {
             sb.append("No collision.\n");
         }
         for (CollisionRecord c : r.collisions()) {
-            sb.append(String.format(Locale.ROOT, "COLLISION between drones %d and %d at %s (%.1f m)%n", c.droneA(),
-                    c.droneB(), minSec(c.timeS()), c.distanceM()));
+            sb.append(c.describe()).append('\n');
         }
         BeaconStats b = r.beacons();
         if (b.sent() > 0) {
@@ -90,6 +93,10 @@ public final class SummaryText {
         StringBuilder sb = new StringBuilder();
         d.counters().forEach((k, v) -> sb.append(sb.length() == 0 ? "" : ", ").append(k).append('=').append(v));
         return sb.toString();
+    }
+
+    private static String metres(double m) {
+        return Double.isNaN(m) ? "n/a" : String.format(Locale.ROOT, "%.1f m", m);
     }
 
     private static String line(String key, String value) {

@@ -207,7 +207,7 @@ class ProtocolPluginTest {
     @Test
     @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
     void aPluginJarIsFlownAndItsFiguresAreInTheResults() throws Exception {
-        JsonNode summary = fly("");
+        JsonNode summary = fly("collision.distanceM = 4\n");
         for (JsonNode d : summary.get("drones")) {
             JsonNode c = d.get("counters");
             assertThat(c.get("hellosSent").asLong()).as("drone %s", d.get("id")).isGreaterThan(100);
@@ -217,6 +217,10 @@ class ProtocolPluginTest {
             assertThat(d.has("protocolFailure")).isFalse();
         }
         assertThat(summary.get("configuration").get("protocol.hello.periodMs").asText()).isEqualTo("200");
+        // the engine's keys its file may set, with the values the run used, set or not
+        assertThat(summary.get("configuration").get("collision.distanceM").asText()).isEqualTo("4.0");
+        assertThat(summary.get("configuration").get("collision.altitudeM").asText()).isEqualTo("20.0");
+        assertThat(summary.get("configuration").get("collision.checkPeriodMs").asText()).isEqualTo("500");
         assertThat(summary.get("beacons").get("sent").asLong()).isGreaterThan(200);
     }
 

@@ -37,7 +37,7 @@ class BatteryReportTest {
         RunResult without = Results.run("off", "completed", null, List.of(
                 Results.drone(1, 175, Results.states(175), List.of()),
                 Results.drone(2, 175, Results.states(175), List.of())),
-                List.of(new CollisionRecord(1, 2, 88, 0.3)), 0.3);
+                List.of(CollisionRecord.of(1, 2, 88, 0.3, 0)), 0.3);
         return new BatteryReport.Entry("2-head-on", with, without);
     }
 

@@ -16,9 +16,9 @@ class BatteryStatisticsTest {
         List<DroneResult> drones = List.of(
                 new DroneResult(1, 10, flight1, true, 2, Map.of("NORMAL", flight1), 0, false, List.of()),
                 new DroneResult(2, 10, flight2, true, 2, Map.of("NORMAL", flight2), 0, emergency2, List.of()));
-        List<CollisionRecord> collisions = collided ? List.of(new CollisionRecord(1, 2, 80, minSepM)) : List.of();
+        List<CollisionRecord> collisions = collided ? List.of(CollisionRecord.of(1, 2, 80, minSepM, 0)) : List.of();
         return new RunResult("2-head-on", "emulated", protocol, 20, seed, outcome, null, 200, drones, collisions,
-                minSepM, BeaconStats.NONE, Map.of(), List.of(), null);
+                minSepM, minSepM, Double.NaN, BeaconStats.NONE, Map.of(), List.of(), null);
     }
 
     /** Seeds 1..4: drone 1's Δt 10, 20, 30, 40 s; seed 3 aborted without avoidance (no Δt); seed 4 collided. */

@@ -32,7 +32,7 @@ class ReportWriterTest {
         return Results.run("on", "completed", null, List.of(
                         Results.drone(1, 208.12345, Results.states(179, 10, 9, 10.12345), List.of(a, b)),
                         Results.drone(2, 170, Results.states(146, 0, 0, 0, 24), List.of())),
-                List.of(new CollisionRecord(1, 2, 81.23456, 3.98765)), 3.98765);
+                List.of(CollisionRecord.of(1, 2, 81.23456, 3.98765, 0.31234)), 3.98765, 3.5, 0.25);
     }
 
     private List<String> files() throws IOException {
@@ -110,7 +110,8 @@ class ReportWriterTest {
         List<String> keys = new ArrayList<>();
         root.fieldNames().forEachRemaining(keys::add);
         assertThat(keys).startsWith("scenario", "backend", "protocol", "speedup", "seed", "outcome", "testDurationS",
-                "drones", "collisions", "minSeparationM").doesNotContain("abortReason");
+                "drones", "collisions", "minSeparationM", "minHorizontalSeparationM", "minVerticalSeparationM")
+                .doesNotContain("abortReason");
         assertThat(root.get("scenario").asText()).isEqualTo("1-perpendicular");
         assertThat(root.get("backend").asText()).isEqualTo("emulated");
         assertThat(root.get("protocol").asText()).isEqualTo("on");
@@ -120,6 +121,8 @@ class ReportWriterTest {
         assertThat(root.get("outcome").asText()).isEqualTo("completed");
         assertThat(root.get("testDurationS").asDouble()).isEqualTo(208.123);
         assertThat(root.get("minSeparationM").asDouble()).isEqualTo(3.988);
+        assertThat(root.get("minHorizontalSeparationM").asDouble()).isEqualTo(3.5);
+        assertThat(root.get("minVerticalSeparationM").asDouble()).isEqualTo(0.25);
 
         JsonNode d1 = root.get("drones").get(0);
         assertThat(d1.get("id").asInt()).isEqualTo(1);
@@ -140,7 +143,9 @@ class ReportWriterTest {
         assertThat(c.get("drones").get(0).asInt()).isEqualTo(1);
         assertThat(c.get("drones").get(1).asInt()).isEqualTo(2);
         assertThat(c.get("timeS").asDouble()).isEqualTo(81.235);
-        assertThat(c.get("distanceM").asDouble()).isEqualTo(3.988);
+        assertThat(c.get("distanceM").asDouble()).isEqualTo(4.0); // √(3.98765² + 0.31234²)
+        assertThat(c.get("horizontalM").asDouble()).isEqualTo(3.988);
+        assertThat(c.get("verticalM").asDouble()).isEqualTo(0.312);
         assertThat(root.get("beacons").get("delivered").asLong()).isEqualTo(98);
         assertThat(root.get("configuration").get("protocol").asText()).isEqualTo("on");
     }
@@ -155,6 +160,8 @@ class ReportWriterTest {
         assertThat(root.get("outcome").asText()).isEqualTo("aborted");
         assertThat(root.get("abortReason").asText()).isEqualTo("drone 1 take-off failed: FAILED");
         assertThat(root.get("minSeparationM").isNull()).isTrue();
+        assertThat(root.get("minHorizontalSeparationM").isNull()).isTrue();
+        assertThat(root.get("minVerticalSeparationM").isNull()).isTrue();
         assertThat(root.get("collisions")).isEmpty();
         assertThat(out.resolve("summary.txt")).content()
                 .contains("aborted (drone 1 take-off failed: FAILED)", "No collision.");
@@ -178,6 +185,21 @@ class ReportWriterTest {
 
         assertThat(out.resolve("summary.txt")).content()
                 .contains("Drone 1 (10.0 m/s): flight time 3:28", "Drone 2 (10.0 m/s): flight time 2:50",
-                        "COLLISION between drones 1 and 2 at 1:21 (81.2 s) (4.0 m)");
+                        "COLLISION between drones 1 and 2 at 1:21 (81.2 s): 4.0 m apart horizontally, 0.3 m "
+                                + "vertically",
+                        "minimum separation:  4.0 m\n",
+                        "  horizontal:        3.5 m (of drones closer than collision.altitudeM vertically)\n",
+                        "  vertical:          0.3 m (of drones closer than collision.distanceM horizontally)\n");
+    }
+
+    @Test
+    void theSeparationsReadBackAsWritten() throws Exception {
+        new ReportWriter().write(twoDrones(), out);
+        RunResult back = new ReportWriter().read(out.resolve("summary.json"));
+
+        assertThat(back.collisions()).containsExactly(new CollisionRecord(1, 2, 81.235, 4.0, 3.988, 0.312));
+        assertThat(back.minSeparationM()).isEqualTo(3.988);
+        assertThat(back.minHorizontalSeparationM()).isEqualTo(3.5);
+        assertThat(back.minVerticalSeparationM()).isEqualTo(0.25);
     }
 }

@@ -25,14 +25,21 @@ final class Results {
         return new DroneResult(id, 10.0, flightS, true, 2, states, 1, false, track);
     }
 
+    /** A run without the horizontal and vertical minimum separations, as results older than them read. */
     static RunResult run(String protocol, String outcome, String abortReason, List<DroneResult> drones,
                          List<CollisionRecord> collisions, double minSeparationM) {
+        return run(protocol, outcome, abortReason, drones, collisions, minSeparationM, Double.NaN, Double.NaN);
+    }
+
+    static RunResult run(String protocol, String outcome, String abortReason, List<DroneResult> drones,
+                         List<CollisionRecord> collisions, double minSeparationM, double minHorizontalSeparationM,
+                         double minVerticalSeparationM) {
         Map<String, String> config = new LinkedHashMap<>();
         config.put("scenario", "missions/thesis/1-perpendicular");
         config.put("protocol", protocol);
         double duration = drones.stream().mapToDouble(DroneResult::flightTimeS).max().orElse(0);
         return new RunResult("1-perpendicular", "emulated", protocol, 30, 7, outcome, abortReason, duration, drones,
-                collisions, minSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, ChannelReport.NONE)
+                collisions, minSeparationM, minHorizontalSeparationM, minVerticalSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, ChannelReport.NONE)
                         : BeaconStats.NONE, config, List.of(), null);
     }
 }

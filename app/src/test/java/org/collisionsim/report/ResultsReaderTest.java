@@ -63,6 +63,35 @@ class ResultsReaderTest {
     }
 
     @Test
+    void aSummaryWrittenBeforeTheHorizontalAndVerticalSeparationsStillReads() throws Exception {
+        Path dir = written();
+        // as the writer wrote it before: a collision's 3D distance only, one minimum separation, no collision.* keys
+        Files.writeString(dir.resolve("summary.json"), """
+                {"scenario":"2-head-on","backend":"emulated","protocol":"none","speedup":null,"seed":1,
+                 "outcome":"completed","testDurationS":166.1,
+                 "drones":[{"id":1,"speedMps":10.0,"flightTimeS":166.1,"landed":true,"waypointsReached":2,
+                   "stateTimesS":{"NORMAL":166.1},"risksSolved":0,"emergencyLanded":false,"counters":{},
+                   "mavlinkResends":0}],
+                 "collisions":[{"drones":[1,2],"timeS":83.7,"distanceM":4.012}],"minSeparationM":0.0,
+                 "beacons":{"sent":0,"delivered":0,"lostByModel":0,"malformed":0,"foreign":0},
+                 "configuration":{"scenario":"missions/thesis/2-head-on","protocol":"none"},"warnings":[]}
+                """);
+
+        RunResult r = new ResultsReader().read(dir).result();
+
+        assertThat(r.collisions()).singleElement().satisfies(c -> {
+            assertThat(c.distanceM()).isEqualTo(4.012);
+            assertThat(c.horizontalM()).isNaN();
+            assertThat(c.verticalM()).isNaN();
+        });
+        assertThat(r.minSeparationM()).isEqualTo(0.0);
+        assertThat(r.minHorizontalSeparationM()).isNaN();
+        assertThat(r.minVerticalSeparationM()).isNaN();
+        assertThat(SummaryText.format(r)).contains("COLLISION between drones 1 and 2 at 1:24 (83.7 s): 4.0 m apart\n",
+                "  horizontal:        n/a");
+    }
+
+    @Test
     void whatIsWrongIsOneLineNamingTheFileAndTheLine() throws Exception {
         Path dir = written();
         Files.writeString(dir.resolve(ProtocolStates.FILE), "timeS,drone,state\n1.0,1\n");
