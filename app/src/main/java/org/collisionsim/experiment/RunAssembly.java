@@ -6,7 +6,6 @@ import java.util.HashMap;
 import java.util.Map;
 import java.util.SplittableRandom;
 import org.collisionsim.avoidance.BeaconExchange;
-import org.collisionsim.avoidance.CollisionCheck;
 import org.collisionsim.clock.EventLoop;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.mavlink.MavController;
@@ -61,8 +60,7 @@ final class RunAssembly implements AutoCloseable {
         Avoidance avoidance = new PluginAvoidance(spec.protocol(), medium, loop, utm,
                 Runner.uploads(spec.scenario(), spec.experiment().drones()), pluginRun(spec), listener, watchdog);
         experiment = new Experiment(spec.scenario(), spec.experiment(), loop, backend, controller, avoidance,
-                CollisionCheck.of(spec.medium()), spec.medium().collisionCheckPeriod(), spec.collisions(), listener,
-                control);
+                spec.medium(), spec.collisions(), listener, control);
     }
 
     private static PluginRun pluginRun(RunSpec spec) {
