@@ -19,10 +19,11 @@ public final class Parameters {
     public static final List<Parameter> MEDIUM = List.of(
             Parameter.number("collision.checkPeriodMs", Parameter.Type.MILLIS, "ms", "500", 1,
                     Double.POSITIVE_INFINITY, "Period of the check for actual collisions"),
-            Parameter.number("collision.distanceM", Parameter.Type.DECIMAL, "m", "5", 0, Double.POSITIVE_INFINITY,
-                    "Two drones closer than this horizontally collide"),
-            Parameter.number("collision.altitudeM", Parameter.Type.DECIMAL, "m", "20", 0, Double.POSITIVE_INFINITY,
-                    "... when also closer than this vertically"));
+            // 0 would switch the check off without a word: the smallest volume is a centimetre
+            Parameter.number("collision.distanceM", Parameter.Type.DECIMAL, "m", "5", 0.01, Double.POSITIVE_INFINITY,
+                    "Radius of each drone's collision cylinder: closer horizontally, and ..."),
+            Parameter.number("collision.altitudeM", Parameter.Type.DECIMAL, "m", "20", 0.01, Double.POSITIVE_INFINITY,
+                    "... closer vertically than this half-height, two drones collide"));
 
     /** Every key of {@link #MEDIUM} at its default. */
     public static final ParameterValues MEDIUM_DEFAULTS = defaults(MEDIUM);
