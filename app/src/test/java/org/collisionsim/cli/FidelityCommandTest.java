@@ -11,7 +11,7 @@ import org.junit.jupiter.api.io.TempDir;
 /** {@code bench fidelity} without SITL: against recorded phases, and what it refuses in one line. */
 class FidelityCommandTest {
 
-    private static final Path RECORDED = Path.of("src", "test", "resources", "org", "collisionsim", "fidelity",
+    private static final Path RECORDED = Path.of("app", "src", "test", "resources", "org", "collisionsim", "fidelity",
             "1-perpendicular-sitl.properties");
 
     @TempDir
@@ -49,7 +49,7 @@ class FidelityCommandTest {
         assertThat(mixed.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(mixed.err()).contains("--reference: compares with recorded phases");
 
-        Path folder = Path.of("src", "test", "resources", "org", "collisionsim", "fidelity",
+        Path folder = Path.of("app", "src", "test", "resources", "org", "collisionsim", "fidelity",
                 "sitl-1-perpendicular-drone-1");
         Result other = run("bench", "fidelity", "missions/thesis/2-head-on", "--sitl-results", folder.toString(),
                 "--out", temp.toString());

@@ -21,7 +21,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class EmulatorPinnedToSitlTest {
 
-    static final Path RECORDED = Path.of("src", "test", "resources", "org", "collisionsim", "fidelity",
+    static final Path RECORDED = Path.of("app", "src", "test", "resources", "org", "collisionsim", "fidelity",
             "1-perpendicular-sitl.properties");
 
     @TempDir

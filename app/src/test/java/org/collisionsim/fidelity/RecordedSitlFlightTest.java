@@ -16,7 +16,7 @@ import org.junit.jupiter.api.Test;
  */
 class RecordedSitlFlightTest {
 
-    private static final Path FOLDER = Path.of("src", "test", "resources", "org", "collisionsim", "fidelity",
+    private static final Path FOLDER = Path.of("app", "src", "test", "resources", "org", "collisionsim", "fidelity",
             "sitl-1-perpendicular-drone-1");
 
     @Test

@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
  */
 class EmulatorIndependenceTest {
 
-    private static final Path PACKAGE = Path.of("src/main/java/org/collisionsim/vehicle/emulator");
+    private static final Path PACKAGE = Path.of("app/src/main/java/org/collisionsim/vehicle/emulator");
     private static final Set<String> DRIVERS = Set.of("EmulatorHost.java", "EmulatedVehicle.java",
             "EmulatedBackend.java", "HostedCopter.java", "CopterPort.java", "VirtualEmulatedBackend.java",
             "EmulatedCopterVehicle.java");
