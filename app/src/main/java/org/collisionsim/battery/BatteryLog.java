@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.stream.Collectors;
 import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.report.SummaryText;
 
 /**
  * battery.log: one line per finished run, appended. Each line is one write in append mode, so that the workers
@@ -33,7 +34,9 @@ public final class BatteryLog {
         append(String.format(Locale.ROOT, "%s %s: %s in %.1f s wall; flight %s; min sep %.1f m; %d collisions%s",
                 Instant.now().truncatedTo(ChronoUnit.SECONDS), r.label(), result.outcome(), wallS, flights,
                 result.minSeparationM(), result.collisions().size(),
-                result.abortReason() == null ? "" : "; " + result.abortReason()));
+                (result.abortReason() == null ? "" : "; " + result.abortReason())
+                        + (result.protocolFailedDrones().isEmpty() ? ""
+                                : "; protocol failed on " + SummaryText.failedDrones(result))));
     }
 
     public void failed(PlannedRun r, String reason, double wallS) {

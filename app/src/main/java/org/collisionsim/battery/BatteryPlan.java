@@ -13,6 +13,7 @@ import java.util.LinkedHashMap;
 import java.util.stream.Stream;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.clock.ClockMode;
+import org.collisionsim.experiment.PluginSources;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.api.Protocol;
 import org.collisionsim.experiment.Experiment;
@@ -33,7 +34,9 @@ import org.collisionsim.vehicle.Wind;
  *
  * @param runsPerScenario seeds per scenario: firstSeed, firstSeed + 1, ...
  * @param protocol        the protocol plug-in flown "with avoidance" (the runs without fly "none")
- * @param protocolJars    the jars of plug-ins, absolute, found again by whoever runs a run
+ * @param protocolJars    the jars of plug-ins that loaded, absolute, found again by whoever runs a run
+ * @param pluginWarnings  the broken jars of the protocols folder that were skipped, one line each: every run's
+ *                        warnings begin with them
  * @param protocolFile    the protocol's and the medium's parameters, relative to the battery folder (written beside
  *                        plan.json)
  * @param configDir       the installation's config/ folder, absolute
@@ -44,7 +47,8 @@ import org.collisionsim.vehicle.Wind;
  * @param vehicles        how the runs reach their vehicles (addresses, MAVProxy, the VMs)
  */
 public record BatteryPlan(int version, String backend, double speedup, String clock, double minAltitudeM, String link,
-                          String protocol, List<String> protocolJars, String protocolFile, String configDir, String sitlBinary, double startJitterS, String wind, double gpsNoiseM,
+                          String protocol, List<String> protocolJars, List<String> pluginWarnings,
+                          String protocolFile, String configDir, String sitlBinary, double startJitterS, String wind, double gpsNoiseM,
                           PlanVehicles vehicles,
                           int runsPerScenario, long firstSeed, List<PlannedRun> runs) {
 
@@ -57,12 +61,13 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
 
     public BatteryPlan {
         protocolJars = List.copyOf(protocolJars);
+        pluginWarnings = pluginWarnings == null ? List.of() : List.copyOf(pluginWarnings); // plans written before
         runs = List.copyOf(runs);
     }
 
     /** The shared options of a battery, as the command line gave them. */
     public record Options(String backend, double speedup, ClockMode clock, double minAltitudeM, String link, String protocol,
-                          List<Path> protocolJars, Path configDir, Path sitlBinary, Duration startJitter, Wind wind,
+                          List<Path> protocolJars, List<String> pluginWarnings, Path configDir, Path sitlBinary, Duration startJitter, Wind wind,
                           double gpsNoiseM, VehicleOptions vehicles) {
     }
 
@@ -124,7 +129,8 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
             }
         }
         return new BatteryPlan(VERSION, o.backend(), o.speedup(), o.clock().label(), o.minAltitudeM(), o.link(), o.protocol(),
-                o.protocolJars().stream().map(j -> j.toAbsolutePath().normalize().toString()).toList(), PROTOCOL_FILE,
+                o.protocolJars().stream().map(j -> j.toAbsolutePath().normalize().toString()).toList(),
+                o.pluginWarnings(), PROTOCOL_FILE,
                 o.configDir().toAbsolutePath().normalize().toString(),
                 o.sitlBinary() == null ? null : o.sitlBinary().toAbsolutePath().toString(),
                 o.startJitter().toMillis() / 1000.0, o.wind().spec(), o.gpsNoiseM(), PlanVehicles.of(o.vehicles()), runsPerScenario, firstSeed, runs);
@@ -176,12 +182,13 @@ public record BatteryPlan(int version, String backend, double speedup, String cl
                 .withDisturbances(Duration.ofMillis(Math.round(startJitterS * 1000)), Wind.parse("wind", wind))
                 .withClock(ClockMode.ofLabel(clock)).withGpsNoise(gpsNoiseM);
         Path file = batteryDir.resolve(protocolFile);
-        ProtocolCatalog catalog = ProtocolCatalog.load(protocolJars.stream().map(Path::of).toList());
+        ProtocolCatalog catalog = ProtocolCatalog.load(PluginSources.only(protocolJars.stream().map(Path::of)
+                .toList()));
         Protocol flown = r.protocol() ? catalog.find(protocol).configure(file) : catalog.find(NO_PROTOCOL).configure(null);
         return new RunSpec(scenario, backend, config, sitlBinary == null ? null : Path.of(sitlBinary),
                 Path.of(configDir), batteryDir.resolve(r.folder()), flown, MediumConfig.load(file),
                 LinkModels.parse(link), r.protocol() ? Experiment.CollisionPolicy.STOP : Experiment.CollisionPolicy.RECORD)
-                .withVehicles(vehicles.options());
+                .withVehicles(vehicles.options()).withWarnings(pluginWarnings);
     }
 
     /** A run is done once its summary.json exists (written atomically at the end of the run). */

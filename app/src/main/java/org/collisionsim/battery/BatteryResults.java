@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.collisionsim.experiment.Outcome;
 import org.collisionsim.report.BatteryReport;
 import org.collisionsim.report.BatteryStatistics;
 import org.collisionsim.report.ReportWriter;
@@ -64,21 +65,27 @@ public record BatteryResults(BatteryPlan plan, List<BatteryReport.ScenarioRuns> 
         return out;
     }
 
-    /** 3 if a run with avoidance collided, 4 if a run was aborted, else 0 (as {@code battery}'s exit code). */
+    /**
+     * {@code battery}'s exit code: 4 if a run was aborted, else 3 if a run with avoidance collided, else 5 if the
+     * protocol failed on a drone of a run, else 0 (the order of {@code run}'s outcomes).
+     */
     public int exitCode() {
-        int exit = 0;
+        boolean aborted = false;
+        boolean collided = false;
+        boolean protocolFailed = false;
         for (BatteryReport.ScenarioRuns s : scenarios) {
             for (BatteryStatistics.SeedPair p : s.pairs()) {
                 for (RunResult r : new RunResult[] {p.withAvoidance(), p.withoutAvoidance()}) {
-                    if (r != null && r.outcome().equals("collision")) {
-                        exit = Math.max(exit, 3);
-                    } else if (r != null && r.outcome().equals("aborted")) {
-                        exit = 4;
+                    if (r != null) {
+                        aborted |= r.outcome().equals(Outcome.ABORTED.label());
+                        collided |= r.outcome().equals(Outcome.COLLISION.label());
+                        protocolFailed |= !r.protocolFailedDrones().isEmpty();
                     }
                 }
             }
         }
-        return exit;
+        return aborted ? Outcome.ABORTED.exitCode() : collided ? Outcome.COLLISION.exitCode()
+                : protocolFailed ? Outcome.COMPLETED_WITH_FAILURE.exitCode() : 0;
     }
 
     public void write(Path batteryDir) throws IOException {

@@ -54,8 +54,8 @@ final class BatteryPlanOptions {
                     + "'collisionsim battery-resume " + outDir + "' or choose another --out");
         }
         BatteryPlan plan = BatteryPlan.of(scenarios, new BatteryPlan.Options(flight.backend, speedup,
-                clock, flight.minAltitudeM(), flight.linkModel().spec(), flight.protocolName(), flight.allProtocolJars(),
-                FlightOptions.configDir(), flight.sitlBinary(),
+                clock, flight.minAltitudeM(), flight.linkModel().spec(), flight.protocolName(), flight.catalog().jars(),
+                flight.catalog().warnings(), FlightOptions.configDir(), flight.sitlBinary(),
                 flight.startJitter(), flight.wind(), flight.gpsNoiseM(), vehicles), runs, flight.seed);
         plan.write(outDir, flight.protocol(), flight.medium());
         System.out.println("collisionsim: battery of " + scenarios.size() + " scenarios × 2 × " + runs + " seeds ("

@@ -1,5 +1,6 @@
 package org.collisionsim.cli;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.time.LocalDateTime;
@@ -9,6 +10,7 @@ import java.util.List;
 import java.util.Set;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.clock.ClockMode;
+import org.collisionsim.experiment.PluginSources;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
@@ -74,8 +76,12 @@ final class FlightOptions {
     String protocol;
 
     @Option(names = "--protocol-jar", paramLabel = "FILE",
-            description = "A jar of protocol plug-ins (repeatable); the jars of protocols/ are always loaded.")
+            description = "A jar of protocol plug-ins (repeatable); the jars of protocols/ are always loaded (a "
+                    + "broken one there is skipped with a warning).")
     List<Path> protocolJars = new ArrayList<>();
+
+    /** Loaded once: every question about the plug-ins is asked of the same jars, a skipped one said once. */
+    private ProtocolCatalog catalog;
 
 
     @Option(names = "--start-jitter", paramLabel = "S", defaultValue = "0",
@@ -177,12 +183,7 @@ final class FlightOptions {
 
     /** The chosen protocol, configured by --protocol-config. */
     Protocol protocol() throws InputException {
-        return catalog(protocolJars).configure(protocol, protocolConfig);
-    }
-
-    /** A protocol by name with its defaults (the battery's "none"). */
-    Protocol protocol(String name) throws InputException {
-        return catalog(protocolJars).configure(name, null);
+        return catalog().configure(protocol, protocolConfig);
     }
 
     /** How collisions are judged (the protocol file's collision keys). */
@@ -192,23 +193,26 @@ final class FlightOptions {
 
     /** The name --protocol picks, its aliases resolved. */
     String protocolName() throws InputException {
-        return catalog(protocolJars).find(protocol).name();
+        return catalog().find(protocol).name();
     }
 
-    /** The jars of protocols/ beside the program and those of --protocol-jar. */
-    List<Path> allProtocolJars() throws InputException {
-        return allJars(protocolJars);
+    /** The program's plug-ins, those of --protocol-jar and those of protocols/ beside the program. */
+    ProtocolCatalog catalog() throws InputException {
+        if (catalog == null) {
+            catalog = ProtocolCatalog.load(plugins(protocolJars));
+        }
+        return catalog;
     }
 
-    private static List<Path> allJars(List<Path> jars) throws InputException {
-        List<Path> all = new ArrayList<>(ProtocolCatalog.jarsIn(home().resolve("protocols")));
-        all.addAll(jars);
-        return all;
+    /** The jars of protocols/ beside the program, and {@code jars}. */
+    static PluginSources plugins(List<Path> jars) {
+        return new PluginSources(home().resolve("protocols"), jars);
     }
 
-    /** The program's plug-ins, those of protocols/ beside it and those of {@code jars}. */
-    static ProtocolCatalog catalog(List<Path> jars) throws InputException {
-        return ProtocolCatalog.load(allJars(jars));
+    /** Says each skipped jar on standard error, in one line. */
+    static void warn(List<String> warnings, PrintWriter err) {
+        warnings.forEach(w -> err.println("collisionsim: warning: " + w));
+        err.flush();
     }
 
     LinkModel linkModel() throws InputException {

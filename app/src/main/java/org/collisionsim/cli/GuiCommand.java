@@ -3,6 +3,8 @@ package org.collisionsim.cli;
 import java.awt.GraphicsEnvironment;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutorService;
@@ -13,9 +15,12 @@ import org.collisionsim.gui.Desktop;
 import org.collisionsim.gui.DesktopContext;
 import org.collisionsim.gui.Screenshots;
 import org.collisionsim.api.InputException;
+import org.collisionsim.experiment.ProtocolCatalog;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 /** {@code collisionsim gui [SCENARIO]}: the researcher's desktop (docs/gui.md). */
 @Command(name = "gui", mixinStandardHelpOptions = true,
@@ -39,8 +44,17 @@ final class GuiCommand implements Callable<Integer> {
             + "the desktop's Save) on the map.")
     Path replayDir;
 
+    @Option(names = "--protocol-jar", paramLabel = "FILE", description = "A jar of protocol plug-ins for the "
+            + "configuration's choice (repeatable); the jars of protocols/ are always loaded (a broken one there is "
+            + "skipped with a warning).")
+    List<Path> protocolJars = new ArrayList<>();
+
+    @Spec
+    CommandSpec command;
+
     @Override
     public Integer call() throws Exception {
+        ProtocolCatalog plugins = plugins(); // before the display: a broken jar named here is bad input, as for run
         if (GraphicsEnvironment.isHeadless()) {
             throw new InputException("gui: no display (set DISPLAY, or run under Xvfb); `run` and `battery` "
                     + "work without one");
@@ -60,7 +74,7 @@ final class GuiCommand implements Callable<Integer> {
             if (screenshotDir != null) {
                 Preferences scratch = Preferences.userRoot().node(PREFS_NODE + "-screenshot");
                 try {
-                    new Screenshots(context(scratch, home, io, closed::countDown)).take(
+                    new Screenshots(context(scratch, plugins, io, closed::countDown)).take(
                             scenario != null ? scenario : home.resolve("missions/thesis/2-head-on"), screenshotDir);
                     closed.await();
                 } finally {
@@ -69,7 +83,7 @@ final class GuiCommand implements Callable<Integer> {
                 System.out.println("collisionsim: screenshots written to " + screenshotDir);
                 return 0;
             }
-            DesktopContext context = context(Preferences.userRoot().node(PREFS_NODE), home, io, closed::countDown);
+            DesktopContext context = context(Preferences.userRoot().node(PREFS_NODE), plugins, io, closed::countDown);
             if (replayDir != null) {
                 new Desktop(context).replay(replayDir);
             } else if (batteryDir != null) {
@@ -84,11 +98,19 @@ final class GuiCommand implements Callable<Integer> {
         }
     }
 
-    private static DesktopContext context(Preferences prefs, Path home, ExecutorService io, Runnable onExit) {
+    /** The desktop's plug-ins: the program's, --protocol-jar's and protocols/'s (a skipped jar said on stderr). */
+    ProtocolCatalog plugins() throws InputException {
+        ProtocolCatalog plugins = ProtocolCatalog.load(FlightOptions.plugins(protocolJars));
+        FlightOptions.warn(plugins.warnings(), command.commandLine().getErr());
+        return plugins;
+    }
+
+    private static DesktopContext context(Preferences prefs, ProtocolCatalog plugins, ExecutorService io,
+                                          Runnable onExit) {
         String xdg = System.getenv("XDG_CACHE_HOME");
         Path cache = (xdg != null && !xdg.isBlank() ? Path.of(xdg) : Path.of(System.getProperty("user.home"),
                 ".cache")).resolve("collisionsim").resolve("tiles");
-        return new DesktopContext(prefs, FlightOptions.configDir(), cache, Path.of("results"), System.getenv(), io,
-                onExit);
+        return new DesktopContext(prefs, FlightOptions.configDir(), cache, Path.of("results"), System.getenv(), plugins,
+                io, onExit);
     }
 }

@@ -10,7 +10,9 @@ import org.collisionsim.api.Parameter;
 import org.collisionsim.api.Parameters;
 import org.collisionsim.api.ProtocolFactory;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /** {@code collisionsim protocols}: the protocol plug-ins a run may pick, with their parameters. */
 @Command(name = "protocols", mixinStandardHelpOptions = true,
@@ -21,9 +23,12 @@ final class ProtocolsCommand implements Callable<Integer> {
     @Option(names = "--protocol-jar", paramLabel = "FILE", description = "A jar of protocol plug-ins (repeatable).")
     List<Path> protocolJars = new ArrayList<>();
 
+    @Spec
+    CommandSpec command;
+
     @Override
     public Integer call() throws Exception {
-        ProtocolCatalog catalog = FlightOptions.catalog(protocolJars);
+        ProtocolCatalog catalog = ProtocolCatalog.load(FlightOptions.plugins(protocolJars));
         for (ProtocolFactory f : catalog.factories()) {
             System.out.printf(Locale.ROOT, "%s - %s (%s)%n", f.name(), f.description(), catalog.origin(f));
             print(f.parameters());
@@ -33,6 +38,8 @@ final class ProtocolsCommand implements Callable<Integer> {
         print(Parameters.MEDIUM);
         System.out.println("\nPick one with --protocol NAME (on = thesis, off = none), set its parameters with "
                 + "--protocol-config FILE.");
+        System.out.flush();
+        FlightOptions.warn(catalog.warnings(), command.commandLine().getErr());
         return 0;
     }
 

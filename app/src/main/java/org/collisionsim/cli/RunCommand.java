@@ -25,7 +25,7 @@ import picocli.CommandLine.Spec;
 /** {@code collisionsim run SCENARIO}: one headless experiment, from mission files to landing and results. */
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = "Fly one scenario folder and write its results. Exit codes: 0 completed, 2 bad input, "
-                + "3 collision, 4 aborted.")
+                + "3 collision, 4 aborted, 5 completed with a protocol failure on a drone.")
 final class RunCommand implements Callable<Integer> {
 
     @Spec
@@ -52,6 +52,7 @@ final class RunCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         RunSpec spec = spec();
+        FlightOptions.warn(spec.warnings(), command.commandLine().getErr());
         System.out.println("collisionsim: " + spec.scenario().name() + " with " + spec.experiment().drones()
                 + " drones on " + spec.backend() + ", protocol " + spec.protocol().name() + ", " + flight.pace()
                 + "; results in " + spec.outDir());
@@ -100,6 +101,6 @@ final class RunCommand implements Callable<Integer> {
                 .withGpsNoise(flight.gpsNoiseM());
         return new RunSpec(scenario, flight.backend, config, flight.sitlBinary(), FlightOptions.configDir(),
                 FlightOptions.outDir(out, scenario.name()), flight.protocol(), flight.medium(), flight.linkModel(),
-                policy).withVehicles(vehicles);
+                policy).withVehicles(vehicles).withWarnings(flight.catalog().warnings());
     }
 }

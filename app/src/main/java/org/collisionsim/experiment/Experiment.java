@@ -46,7 +46,7 @@ import org.collisionsim.vehicle.VehicleBackend;
  * One run of a scenario, headless, through the lifecycle of SPEC §3: boot the vehicles, wait for every GPS fix,
  * set up, take off, start the test, wait until every drone has landed, shut down. A drone that dies, refuses a
  * command after the controller's retries, or makes no progress aborts the run: the others land and the results
- * are still built.
+ * are still built. A protocol that fails on a drone does not: that drone flies on without it.
  */
 public final class Experiment {
 
@@ -384,7 +384,9 @@ public final class Experiment {
                 throw new RunAbort("the test did not end within " + config.testTimeout().toSeconds() + " s");
             }
             for (DroneNode r : fleet) {
-                if (r.landed() && !r.finishedMission() && !avoidance.emergencyLanded(r.id)) {
+                // a drone whose protocol failed may have been landed by the engine (it refused its mission)
+                if (r.landed() && !r.finishedMission() && !avoidance.emergencyLanded(r.id)
+                        && avoidance.failure(r.id).isEmpty()) {
                     throw new RunAbort("drone " + r.id + " landed after waypoint " + r.waypointsReached() + " of "
                             + r.lastMissionSeq + ", before the end of its mission");
                 }
@@ -540,7 +542,8 @@ public final class Experiment {
         List<CollisionRecord> reported = collisions.stream().map(c -> new CollisionRecord(c.droneA(), c.droneB(),
                 c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0), c.distanceM())).toList();
         Outcome outcome = Outcome.of(interrupted, abortReason != null, !collisions.isEmpty(),
-                collisionPolicy == CollisionPolicy.STOP || avoidance.avoidsCollisions());
+                collisionPolicy == CollisionPolicy.STOP || avoidance.avoidsCollisions(),
+                drones.stream().anyMatch(d -> !d.protocolFailure().isEmpty()));
         Map<String, String> configuration = describe();
         if (!ownClock.isEmpty()) {
             configuration.put("vehicleClock", "flight, state and collision times from each vehicle's time_boot_ms");

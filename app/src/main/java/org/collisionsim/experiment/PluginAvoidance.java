@@ -6,7 +6,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.function.Function;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.geo.Utm;
@@ -21,9 +20,10 @@ import org.collisionsim.report.BeaconStats;
 /**
  * A protocol plug-in in a run: one {@link DroneProtocol} per drone, made once every drone has a GPS fix, each with
  * its radio on the medium it is given (none when the protocol uses no radio), its timers and orders, its callbacks
- * run on the run's event loop. A plug-in that throws on a drone is reported once and stops on that drone only; one
- * that loops or blocks is caught by the {@link CallbackWatchdog} and voids the run ({@link #fatal()}). A drone the
- * protocol never started on, or failed on, reports nothing.
+ * run on the run's event loop. A plug-in that throws on a drone is reported once and stops on that drone only (which
+ * goes back on its mission if the protocol had taken it out), and its figures so far are kept; one that loops or
+ * blocks is caught by the {@link CallbackWatchdog} and voids the run ({@link #fatal()}). A drone the protocol never
+ * started on reports nothing.
  */
 public final class PluginAvoidance implements Avoidance {
 
@@ -85,7 +85,7 @@ public final class PluginAvoidance implements Avoidance {
                 RadioMedium.DroneRadio radio = medium == null ? null : medium.open(d.id(),
                         PluginDrone.position(d, utm));
                 PluginDrone p = new PluginDrone(d, uploads.get(d.id()), utm, scheduler, radio, listener, watchdog,
-                        protocol.name(), why -> failed(node, why));
+                        new MissionRecovery(d.action(), node.speedMps), protocol.name(), why -> failed(node, why));
                 node.protocol = p;
                 p.call("start", () -> {
                     p.instance = protocol.create(p);
@@ -125,21 +125,10 @@ public final class PluginAvoidance implements Avoidance {
         }
     }
 
-    /** Asks the drone's protocol; the fallback when it never started or failed. */
-    private <T> T ask(int droneId, String what, Function<DroneProtocol, T> question, T fallback) {
-        PluginDrone p = on(droneId);
-        if (p == null) {
-            return fallback;
-        }
-        return p.query(what, () -> {
-            DroneProtocol instance = p.instance;
-            return instance == null ? fallback : question.apply(instance);
-        }, fallback);
-    }
-
     @Override
     public DroneStats stats(int droneId, long untilNanos) {
-        return ask(droneId, "stats", d -> d.stats(untilNanos), DroneStats.NONE);
+        PluginDrone p = on(droneId);
+        return p == null ? DroneStats.NONE : p.stats(untilNanos);
     }
 
     @Override
@@ -168,7 +157,8 @@ public final class PluginAvoidance implements Avoidance {
 
     @Override
     public ProtocolView view(int droneId, long nowNanos) {
-        return ask(droneId, "view", d -> d.view(nowNanos), ProtocolView.NONE);
+        PluginDrone p = on(droneId);
+        return p == null ? ProtocolView.NONE : p.view(nowNanos);
     }
 
     @Override

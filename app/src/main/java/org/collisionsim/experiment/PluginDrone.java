@@ -25,8 +25,10 @@ import org.collisionsim.mission.MissionItem;
 import org.collisionsim.api.Datagram;
 import org.collisionsim.api.DroneContext;
 import org.collisionsim.api.DroneProtocol;
+import org.collisionsim.api.DroneStats;
 import org.collisionsim.api.OrderOutcome;
 import org.collisionsim.api.OwnState;
+import org.collisionsim.api.ProtocolView;
 import org.collisionsim.api.Radio;
 import org.collisionsim.api.Timer;
 import org.collisionsim.api.Waypoint;
@@ -35,8 +37,10 @@ import org.collisionsim.api.Waypoint;
  * What the engine gives a plug-in on one drone ({@link DroneContext}): its telemetry, timers and order outcomes,
  * its radio. Every callback runs on the run's event loop, one at a time: one that would start inside another (an
  * order refused at once, say) is queued at the same instant instead. The first callback that throws fails the
- * plug-in on this drone: it is reported once and gets no callback after. The plug-in sees only the interface:
- * nothing here reaches it but API types.
+ * plug-in on this drone: it is reported once and gets no callback after; if it had given the drone orders, the
+ * engine puts the drone back on its mission ({@link MissionRecovery}). Only its figures are still asked of it, for
+ * the results. A view that throws is no failure: drawing is no reason to stop a protocol. The plug-in sees only
+ * the interface: nothing here reaches it but API types.
  */
 final class PluginDrone implements DroneContext {
 
@@ -61,6 +65,8 @@ final class PluginDrone implements DroneContext {
     private final RadioMedium.DroneRadio radio;
     private final ExperimentListener listener;
     private final CallbackWatchdog watchdog;
+    private final MissionRecovery recovery;
+    private final String protocolName;
     /** Names the plug-in and the drone in the watchdog's verdict. */
     private final String label;
     /** Gets the one line saying why the plug-in failed here, once. */
@@ -72,8 +78,15 @@ final class PluginDrone implements DroneContext {
     private String failure = "";
     private boolean inCallback;
     private long testStartNanos = -1;
-    /** Set before the plug-in's testFinished: from then on its orders are refused (the engine lands the drone). */
+    /**
+     * Set before the plug-in's testFinished, or when it fails: from then on its orders are refused (the engine lands
+     * the drone, or puts it back on its mission).
+     */
     private boolean ordersClosed;
+    /** It gave an order: the drone may be out of its mission (stopped, aside, slower) when it fails. */
+    private boolean ordered;
+    /** Its view threw once: said then, not at every snapshot. */
+    private boolean viewThrew;
     /**
      * The last order given: the next starts once it has ended. Orders are chains (AUTO then release control; take
      * control then LOITER): a resume and a stop given in one step would otherwise interleave and end in LOITER
@@ -88,7 +101,7 @@ final class PluginDrone implements DroneContext {
 
     /** @param radio null for a protocol without one */
     PluginDrone(Drone drone, List<MissionItem> upload, Utm utm, SimScheduler scheduler, RadioMedium.DroneRadio radio,
-                ExperimentListener listener, CallbackWatchdog watchdog, String protocolName,
+                ExperimentListener listener, CallbackWatchdog watchdog, MissionRecovery recovery, String protocolName,
                 Consumer<String> onFailure) {
         this.drone = drone;
         this.utm = utm;
@@ -96,6 +109,8 @@ final class PluginDrone implements DroneContext {
         this.radio = radio;
         this.listener = listener;
         this.watchdog = watchdog;
+        this.recovery = recovery;
+        this.protocolName = protocolName;
         this.label = "protocol " + protocolName + " on drone " + drone.id();
         this.onFailure = onFailure;
         List<Waypoint> route = new ArrayList<>();
@@ -119,12 +134,17 @@ final class PluginDrone implements DroneContext {
 
     /** Runs a question (or callback) of the plug-in's; the fallback when it has failed, or fails now. */
     <T> T query(String what, Supplier<T> question, T fallback) {
-        if (failed || watchdog.verdict() != null) {
+        return invoke(what, question, fallback, false);
+    }
+
+    /** As {@link #query}; {@code evenIfFailed}: asked of a failed plug-in too (its figures, for the results). */
+    private <T> T invoke(String what, Supplier<T> question, T fallback, boolean evenIfFailed) {
+        if ((failed && !evenIfFailed) || watchdog.verdict() != null) {
             return fallback; // a run the watchdog voided calls no plug-in again: it lands and ends
         }
         if (inCallback) {
             // one callback at a time: this one runs right after the current one, at the same instant
-            scheduler.execute(() -> query(what, question, fallback));
+            scheduler.execute(() -> invoke(what, question, fallback, evenIfFailed));
             return fallback;
         }
         inCallback = true;
@@ -132,7 +152,7 @@ final class PluginDrone implements DroneContext {
         try {
             T answer = question.get();
             DroneProtocol p = instance;
-            if (p != null) {
+            if (p != null && !failed) {
                 holding = p.holding();
                 emergencyLanded = p.emergencyLanded();
             }
@@ -144,6 +164,37 @@ final class PluginDrone implements DroneContext {
             watchdog.exit();
             inCallback = false;
         }
+    }
+
+    /**
+     * What the protocol counted on this drone, asked of a failed protocol too: what it gathered before it failed is
+     * kept. One that throws (or answers null) reports nothing.
+     */
+    DroneStats stats(long untilNanos) {
+        DroneStats s = invoke("stats", () -> instance == null ? DroneStats.NONE : instance.stats(untilNanos),
+                DroneStats.NONE, true);
+        return s == null ? DroneStats.NONE : s;
+    }
+
+    /** What the protocol shows of the drone now; a view that throws (or is null) is shown empty, said once. */
+    ProtocolView view(long nowNanos) {
+        return query("view", () -> {
+            DroneProtocol p = instance;
+            if (p == null) {
+                return ProtocolView.NONE;
+            }
+            try {
+                ProtocolView v = p.view(nowNanos);
+                return v == null || v.state() == null ? ProtocolView.NONE : v;
+            } catch (RuntimeException | Error e) {
+                if (!viewThrew) {
+                    viewThrew = true;
+                    log("protocol " + protocolName + " threw " + e + " in view; its view is shown empty when it "
+                            + "throws (said once), the protocol runs on");
+                }
+                return ProtocolView.NONE;
+            }
+        }, ProtocolView.NONE);
     }
 
     boolean failed() {
@@ -159,8 +210,30 @@ final class PluginDrone implements DroneContext {
     }
 
     private void fail(String why) {
+        if (failed) {
+            // only its figures are asked of a failed protocol
+            failure = failure + "; then it " + why + ", so it reports no figures";
+            log("protocol " + protocolName + " " + why + " after it failed; it reports no figures");
+            return;
+        }
         failed = true;
+        boolean testUnderWay = testStartNanos >= 0 && !ordersClosed;
+        ordersClosed = true; // what it queued is not sent: the drone is the engine's now
         onFailure.accept(why);
+        if (ordered && testUnderWay) {
+            recover();
+        }
+    }
+
+    /** After the orders it had given (they end first), the drone goes back on its mission, or lands. */
+    private void recover() {
+        CompletableFuture<String> back = lastOrder.handle((r, t) -> null).thenCompose(x -> recovery.start());
+        lastOrder = back.handle((line, t) -> CommandResult.OK);
+        back.whenComplete((line, t) -> {
+            String what = t == null ? line : "the engine could not put it back on its mission: " + t;
+            failure = failure + "; " + what;
+            log(what);
+        });
     }
 
     /** Whether the protocol holds the drone out of its mission, as of its latest callback. */
@@ -295,6 +368,7 @@ final class PluginDrone implements DroneContext {
      * order goes out: a stop or resume then would fight the engine's landing.
      */
     private CompletionStage<OrderOutcome> outcome(Supplier<CompletableFuture<CommandResult>> send) {
+        ordered = true;
         CompletableFuture<OrderOutcome> out = new CompletableFuture<>();
         CompletableFuture<CommandResult> order = lastOrder.handle((r, t) -> null).thenCompose(x -> ordersClosed
                 ? CompletableFuture.completedFuture(CommandResult.DENIED) : send.get());

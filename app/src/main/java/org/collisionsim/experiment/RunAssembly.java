@@ -61,6 +61,7 @@ final class RunAssembly implements AutoCloseable {
         experiment = new Experiment(spec.scenario(), spec.experiment(), loop, backend, controller, avoidance,
                 CollisionCheck.of(spec.medium()), spec.medium().collisionCheckPeriod(), spec.collisions(), listener,
                 control);
+        spec.warnings().forEach(experiment::warn);
     }
 
     /** What a spec asks that no run can give, refused before anything starts. */

@@ -129,7 +129,7 @@ final class BatteryCheck {
         // speed-up
         ClockMode clock = EmulatedBackend.NAME.equals(backend) ? ClockMode.VIRTUAL : ClockMode.SCALED;
         return new Checked(scenarios, new BatteryPlan.Options(backend, speedup, clock, minAltitudeM, link,
-                SettingsCheck.THESIS, List.of(), configDir, sitl, Duration.ZERO, Wind.CALM, 0, vehicles), runs, seed, jobs,
+                SettingsCheck.THESIS, List.of(), List.of(), configDir, sitl, Duration.ZERO, Wind.CALM, 0, vehicles), runs, seed, jobs,
                 protocol);
     }
 }

@@ -20,8 +20,7 @@ public final class Desktop {
 
     public Desktop(DesktopContext context) {
         this.context = context;
-        // protocols/ beside config/, as the command line finds plug-in jars
-        this.checker = new SettingsCheck(context.env(), context.configDir().resolveSibling("protocols"));
+        this.checker = new SettingsCheck(context.env(), context.plugins());
     }
 
     /** FlatLaf's light look, before the first window. */

@@ -46,7 +46,7 @@ public final class Screenshots {
         Files.createDirectories(outDir);
         DesktopSettings settings = DesktopSettings.defaults().withScenarioFolder(scenario.toString())
                 .withAutomatic(true);
-        SettingsCheck checker = new SettingsCheck(context.env(), context.configDir().resolveSibling("protocols"));
+        SettingsCheck checker = new SettingsCheck(context.env(), context.plugins());
 
         ConfigDialog config = onEdt(() -> new ConfigDialog(null, settings, checker)
                 .withReplay(new ReplayOpener(context)));

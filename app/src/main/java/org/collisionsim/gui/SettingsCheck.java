@@ -49,19 +49,17 @@ public final class SettingsCheck {
 
     private final ScenarioLoader loader = new ScenarioLoader();
     private final Map<String, String> env;
-    private final Path protocolsDir;
-    /** The plug-ins, found once (their jars are read) on the checking thread. */
-    private ProtocolCatalog catalog;
+    private final ProtocolCatalog catalog;
 
     /** Without plug-in jars: the program's own plug-ins only. */
     public SettingsCheck(Map<String, String> env) {
-        this(env, null);
+        this(env, ProtocolCatalog.builtIn());
     }
 
-    /** @param protocolsDir the folder of plug-in jars ({@code protocols/} beside the program), or null for none */
-    public SettingsCheck(Map<String, String> env, Path protocolsDir) {
+    /** @param catalog the plug-ins a run may pick (loaded before the desktop opens: their jars are read) */
+    public SettingsCheck(Map<String, String> env, ProtocolCatalog catalog) {
         this.env = env;
-        this.protocolsDir = protocolsDir;
+        this.catalog = catalog;
     }
 
     /**
@@ -141,7 +139,8 @@ public final class SettingsCheck {
             Protocol flownProtocol = protocolOn ? chosen.catalog().configure(chosen.name(), file)
                     : chosen.catalog().configure(NONE, null);
             return new RunSpec(flown, backend, config, sitlBinary, configDir, outDir, flownProtocol,
-                    MediumConfig.load(file), link, Experiment.CollisionPolicy.STOP, vehicles);
+                    MediumConfig.load(file), link, Experiment.CollisionPolicy.STOP, vehicles)
+                    .withWarnings(chosen.catalog().warnings());
         }
     }
 
@@ -157,13 +156,12 @@ public final class SettingsCheck {
         VehicleOptions vehicles = vehicles(s);
         Scenario all = scenario(s, minAltitudeM);
         int drones = (int) whole("--drones", s.drones(), 1, all.droneCount());
-        ProtocolCatalog plugins = catalog();
-        List<String> names = plugins.factories().stream().map(ProtocolFactory::name).filter(n -> !NONE.equals(n))
+        List<String> names = catalog.factories().stream().map(ProtocolFactory::name).filter(n -> !NONE.equals(n))
                 .toList();
         // a plug-in remembered from a jar since removed: the thesis' (the drop-down offers the others)
         String name = names.contains(s.protocolName()) || names.isEmpty() ? s.protocolName()
                 : names.contains(THESIS) ? THESIS : names.get(0);
-        ProtocolChoice chosen = choice(plugins, name, s.protocol());
+        ProtocolChoice chosen = choice(catalog, name, s.protocol());
         return new Checked(all, drones, s.backend(), speedup, minAltitudeM, seed, link, sitl, vehicles, refreshMs,
                 minRedrawPx, s.protocolOn(), protocolOrDefaults(chosen), names);
     }
@@ -200,11 +198,8 @@ public final class SettingsCheck {
         }
     }
 
-    /** The plug-ins: the program's and the jars of the protocols folder, as `collisionsim protocols` lists them. */
-    synchronized ProtocolCatalog catalog() throws InputException {
-        if (catalog == null) {
-            catalog = ProtocolCatalog.load(protocolsDir == null ? List.of() : ProtocolCatalog.jarsIn(protocolsDir));
-        }
+    /** The plug-ins, as `collisionsim protocols` lists them. */
+    ProtocolCatalog catalog() {
         return catalog;
     }
 

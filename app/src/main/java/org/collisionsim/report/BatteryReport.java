@@ -38,6 +38,7 @@ public final class BatteryReport {
     }
 
     public static final String HISTOGRAM = "delta-histogram.png";
+    private static final String COMPLETED_WITH_FAILURE = "completed-with-failure";
 
     private final ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
     private final ReportWriter runWriter = new ReportWriter();
@@ -130,7 +131,7 @@ public final class BatteryReport {
 
     private static final String THESIS_ROW = "%-22s %5s  %7s %8s %9s %9s %7s  %8s %8s  %s%n";
     private static final String DELTA_ROW = "%-22s %5s %5s  %8s %7s %8s %8s  %-19s %6s  %s%n";
-    private static final String RATE_ROW = "%-22s %5s  %-28s %-28s %-18s %s%n";
+    private static final String RATE_ROW = "%-22s %5s  %-28s %-28s %-18s %-14s %s%n";
 
     /** The tables of battery.txt: one seed, the thesis table; more, the Δt table and the rates table. */
     public static List<Table> tables(List<ScenarioRuns> scenarios, int runsPerScenario) {
@@ -145,7 +146,8 @@ public final class BatteryReport {
     /**
      * The Monte-Carlo table: per scenario and drone the Δt over the seeds (mean, standard deviation, range, 95 %
      * confidence interval of the mean, the seed of the largest Δt, emergency landings), then per scenario the
-     * collision rates with and without avoidance with their 95 % Wilson intervals and the aborted runs.
+     * collision rates with and without avoidance with their 95 % Wilson intervals, the aborted runs and the runs
+     * with avoidance whose protocol failed on a drone.
      */
     public static String statisticsTable(List<BatteryStatistics.Scenario> stats) {
         return deltaTable(stats).format(DELTA_ROW) + String.format(Locale.ROOT, "%n")
@@ -173,11 +175,16 @@ public final class BatteryReport {
             rows.add(List.of(s.name(), Integer.toString(s.seeds()), rate(s.collisionsWith()),
                     rate(s.collisionsWithout()), metres(s.minSeparationWithM()) + " ("
                             + seed(s.collisionsWith().worstSeed()) + ")",
-                    s.aborted().events() + "/" + s.aborted().runs()
-                            + (s.aborted().worstSeed() == null ? "" : " (" + s.aborted().worstSeed() + ")")));
+                    count(s.aborted()), count(s.protocolFailures())));
         }
-        return new Table("Collisions and aborted runs per scenario", List.of("scenario", "seeds",
-                "collisions w/ (95% CI)", "collisions w/o (95% CI)", "min sep w/ (seed)", "aborted (seed)"), rows);
+        return new Table("Collisions, aborted runs and protocol failures per scenario", List.of("scenario", "seeds",
+                "collisions w/ (95% CI)", "collisions w/o (95% CI)", "min sep w/ (seed)", "aborted (seed)",
+                "protocol failed (seed)"), rows);
+    }
+
+    /** "2/10 (3)": the runs with the event, of how many, and the first seed that had it. */
+    private static String count(BatteryStatistics.Rate r) {
+        return r.events() + "/" + r.runs() + (r.worstSeed() == null ? "" : " (" + r.worstSeed() + ")");
     }
 
     private static String rate(BatteryStatistics.Rate r) {
@@ -229,7 +236,11 @@ public final class BatteryReport {
     }
 
     private static String outcomes(Entry e) {
-        String with = e.withAvoidance().outcome() + (e.withAvoidance().collisions().isEmpty() ? "" : "!");
+        RunResult w = e.withAvoidance();
+        // "completed, protocol failed on drone 1": the drones it failed on, rather than the bare label
+        String with = (w.outcome().equals(COMPLETED_WITH_FAILURE) ? "completed" : w.outcome())
+                + (w.collisions().isEmpty() ? "" : "!")
+                + (w.protocolFailedDrones().isEmpty() ? "" : ", protocol failed on " + SummaryText.failedDrones(w));
         String without = e.withoutAvoidance().collisions().isEmpty() ? "no collision w/o"
                 : "collision w/o";
         return with + ", " + without;

@@ -23,7 +23,10 @@ public final class BatteryStatistics {
     /** One seed's pair of runs; a run not (yet) done is null. */
     public record SeedPair(long seed, RunResult withAvoidance, RunResult withoutAvoidance) {
 
-        /** Both runs flew to the end, so their flight times compare. */
+        /**
+         * Both runs completed, so their flight times compare; one completed-with-failure is not: a drone flew part of
+         * it without its protocol.
+         */
         boolean comparable() {
             return withAvoidance != null && withoutAvoidance != null && withAvoidance.outcome().equals("completed")
                     && withoutAvoidance.outcome().equals("completed");
@@ -52,9 +55,10 @@ public final class BatteryStatistics {
      * @param collisionsWithout runs without avoidance that collided; worst seed: the smallest separation
      * @param aborted           runs (either kind) that were aborted; worst seed: the first one
      * @param minSeparationWithM smallest separation with avoidance over the seeds
+     * @param protocolFailures  runs with avoidance whose protocol failed on a drone; worst seed: the first one
      */
     public record Scenario(String name, int seeds, List<Delta> drones, Rate collisionsWith, Rate collisionsWithout,
-                           Rate aborted, double minSeparationWithM) {
+                           Rate aborted, double minSeparationWithM, Rate protocolFailures) {
     }
 
     private BatteryStatistics() {
@@ -72,11 +76,16 @@ public final class BatteryStatistics {
         List<RunResult> all = new ArrayList<>(with);
         all.addAll(without);
         List<RunResult> aborted = all.stream().filter(r -> r.outcome().equals("aborted")).toList();
-        return new Scenario(name, pairs.size(), drones, collisions(with), collisions(without),
-                Rate.of(aborted.size(), all.size(), aborted.stream().map(RunResult::seed).min(Long::compare)
-                        .orElse(null)),
+        List<RunResult> failed = with.stream().filter(r -> !r.protocolFailedDrones().isEmpty()).toList();
+        return new Scenario(name, pairs.size(), drones, collisions(with), collisions(without), firstOf(aborted, all),
                 with.stream().mapToDouble(RunResult::minSeparationM).filter(d -> !Double.isNaN(d)).min()
-                        .orElse(Double.NaN));
+                        .orElse(Double.NaN), firstOf(failed, with));
+    }
+
+    /** How many of {@code runs} are among {@code events}; worst seed: the first of them. */
+    private static Rate firstOf(List<RunResult> events, List<RunResult> runs) {
+        return Rate.of(events.size(), runs.size(), events.stream().map(RunResult::seed).min(Long::compare)
+                .orElse(null));
     }
 
     private static Rate collisions(List<RunResult> runs) {

@@ -172,6 +172,7 @@ public final class ReportWriter {
         } else {
             root.put("minSeparationM", round(r.minSeparationM()));
         }
+        root.put("protocolFailures", r.protocolFailedDrones().size()); // each such drone's protocolFailure says why
         ObjectNode beacons = root.putObject("beacons");
         beacons.put("sent", r.beacons().sent());
         beacons.put("delivered", r.beacons().delivered());

@@ -10,7 +10,8 @@ import java.util.Map;
  * Everything a run reports; written as summary.txt, summary.json and drone-&lt;id&gt;.csv.
  *
  * @param speedup        simulated seconds per wall second; NaN on virtual time
- * @param outcome        completed, collision or aborted
+ * @param outcome        completed, completed-with-failure (the protocol failed on a drone), collision, aborted or
+ *                       interrupted
  * @param abortReason    why it was aborted, or null
  * @param testDurationS  from the start of the test to the last landing (or to the end of the run)
  * @param minSeparationM smallest 3D distance between any two drones during the test (NaN with one drone)
@@ -28,5 +29,10 @@ public record RunResult(String scenario, String backend, String protocol, double
         warnings = List.copyOf(warnings);
         collisions = List.copyOf(collisions);
         configuration = Collections.unmodifiableMap(new LinkedHashMap<>(configuration));
+    }
+
+    /** The drones the protocol failed on (each has its protocolFailure), by id. */
+    public List<Integer> protocolFailedDrones() {
+        return drones.stream().filter(d -> !d.protocolFailure().isEmpty()).map(DroneResult::id).toList();
     }
 }

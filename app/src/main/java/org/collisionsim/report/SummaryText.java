@@ -4,7 +4,9 @@ import java.util.Locale;
 import org.collisionsim.link.ChannelCounters;
 import org.collisionsim.link.ChannelReport;
 import org.collisionsim.link.DistanceBin;
+import java.util.List;
 import java.util.Map;
+import java.util.stream.Collectors;
 
 /** summary.txt: what the thesis' results dialog shows, then the configuration used. */
 public final class SummaryText {
@@ -19,6 +21,9 @@ public final class SummaryText {
         sb.append(line("backend", r.backend()));
         sb.append(line("protocol", r.protocol()));
         sb.append(line("outcome", r.outcome() + (r.abortReason() == null ? "" : " (" + r.abortReason() + ")")));
+        if (!r.protocolFailedDrones().isEmpty()) {
+            sb.append(line("protocol failed on", failedDrones(r) + " (the drone flew on without it)"));
+        }
         sb.append(line("test duration", minSec(r.testDurationS())));
         sb.append(line("minimum separation",
                 Double.isNaN(r.minSeparationM()) ? "n/a" : String.format(Locale.ROOT, "%.1f m", r.minSeparationM())));
@@ -83,6 +88,13 @@ public final class SummaryText {
         sb.append("\nConfiguration\n");
         r.configuration().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "    %s = %s%n", k, v)));
         return sb.toString();
+    }
+
+    /** The drones the protocol failed on, in words: "drone 1", "drones 1, 3". */
+    public static String failedDrones(RunResult r) {
+        List<Integer> ids = r.protocolFailedDrones();
+        return (ids.size() == 1 ? "drone " : "drones ")
+                + ids.stream().map(String::valueOf).collect(Collectors.joining(", "));
     }
 
     /** A drone's protocol counters as {@code name=value, ...}, in the protocol's order. */

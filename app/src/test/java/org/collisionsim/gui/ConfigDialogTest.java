@@ -6,6 +6,7 @@ import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
@@ -17,6 +18,8 @@ import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.finder.WindowFinder;
 import org.assertj.swing.fixture.DialogFixture;
 import org.collisionsim.cli.PluginJars;
+import org.collisionsim.experiment.PluginSources;
+import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.experiment.RunSpec;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -220,7 +223,8 @@ class ConfigDialogTest {
             Path protocols = Files.createDirectories(temp.resolve("protocols"));
             Path jar = PluginJars.build(temp.resolve("build"), "lab", "Quiet", QUIET);
             Files.move(jar, protocols.resolve("quiet.jar"));
-            SettingsCheck checker = new SettingsCheck(Map.of(), protocols);
+            SettingsCheck checker = new SettingsCheck(Map.of(), ProtocolCatalog.load(
+                    new PluginSources(protocols, List.of())));
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(), checker);
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             GuiHarness.awaitChecked(config);
@@ -278,7 +282,8 @@ class ConfigDialogTest {
             Robot robot = h.robot();
             Path protocols = Files.createDirectories(temp.resolve("protocols"));
             Files.move(PluginJars.build(temp.resolve("build"), "lab", "Gate", GATE), protocols.resolve("gate.jar"));
-            SettingsCheck checker = new SettingsCheck(Map.of(), protocols);
+            SettingsCheck checker = new SettingsCheck(Map.of(), ProtocolCatalog.load(
+                    new PluginSources(protocols, List.of())));
             SettingsCheck.ProtocolChoice gate = SettingsCheck.choice(checker.catalog(), "gate", Map.of());
             Path bad = temp.resolve("gate.bad");
             Path good = temp.resolve("gate.good");

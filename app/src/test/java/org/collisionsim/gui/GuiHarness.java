@@ -33,6 +33,7 @@ import org.assertj.swing.fixture.JComboBoxFixture;
 import org.assertj.swing.fixture.JFileChooserFixture;
 import org.assertj.swing.fixture.JTextComponentFixture;
 import org.assertj.swing.timing.Timeout;
+import org.collisionsim.experiment.ProtocolCatalog;
 
 /**
  * What every desktop test needs: a display (the tests skip without one, so `mvnw verify` passes headless; CI runs
@@ -55,7 +56,7 @@ final class GuiHarness implements AutoCloseable {
         // head-on drones (closing at 20 m/s) inside 5 m
         prefs.put("protocol.collision.checkPeriodMs", "100");
         context = new DesktopContext(prefs, Path.of("config"), temp.resolve("tiles"), temp.resolve("results"),
-                Map.of(), io, exited::countDown);
+                Map.of(), ProtocolCatalog.builtIn(), io, exited::countDown);
     }
 
     static void assumeDisplay() {

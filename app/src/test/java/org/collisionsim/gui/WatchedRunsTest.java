@@ -74,8 +74,7 @@ class WatchedRunsTest {
         try (GuiHarness h = new GuiHarness(temp.resolve("desktop-" + report(scenario, speedup)))) {
             DesktopSettings settings = DesktopSettings.defaults().withScenarioFolder(scenario).withDrones(drones)
                     .withSpeedup(speedup).withAutomatic(true);
-            SettingsCheck.Checked checked = new SettingsCheck(h.context.env(),
-                    h.context.configDir().resolveSibling("protocols")).check(settings);
+            SettingsCheck.Checked checked = new SettingsCheck(h.context.env(), h.context.plugins()).check(settings);
             AtomicReference<RunResult> result = new AtomicReference<>();
             MainWindow window = GuiActionRunner.execute(() -> {
                 MainWindow w = new MainWindow(h.context, settings, checked, checked.protocol());

@@ -83,6 +83,29 @@ class BatteryStatisticsTest {
         assertThat(d.ciLowS()).isNaN();
     }
 
+    /** A seed whose protocol failed on drone 1: out of the Δt (not the protocol's own flight), counted apart. */
+    @Test
+    void aProtocolFailureIsCountedAndLeftOutOfTheDelta() {
+        List<BatteryStatistics.SeedPair> pairs = new ArrayList<>(pairs());
+        RunResult failed = run("on", 6, "completed-with-failure", 300, 190, false, 9, false);
+        List<DroneResult> drones = new ArrayList<>(failed.drones());
+        DroneResult one = drones.get(0);
+        drones.set(0, new DroneResult(1, 10, 300, true, 2, one.stateTimesS(), 0, false, List.of(), Map.of(),
+                "protocol x threw java.lang.IllegalStateException in timer; it no longer runs on this drone", 0));
+        failed = new RunResult("2-head-on", "emulated", "on", 20, 6, failed.outcome(), null, 300, drones, List.of(),
+                9, BeaconStats.NONE, Map.of(), List.of(), null);
+        pairs.add(new BatteryStatistics.SeedPair(6, failed, run("off", 6, "completed", 180, 185, false, 6, false)));
+
+        BatteryStatistics.Scenario s = BatteryStatistics.of("2-head-on", pairs);
+        assertThat(s.drones().get(0).pairs()).isEqualTo(4);
+        assertThat(s.protocolFailures().events()).isEqualTo(1);
+        assertThat(s.protocolFailures().runs()).as("the runs with avoidance").isEqualTo(6);
+        assertThat(s.protocolFailures().worstSeed()).isEqualTo(6);
+        assertThat(BatteryReport.statisticsTable(List.of(s))).contains("protocol failed (seed)", "1/6 (6)");
+        assertThat(BatteryReport.table(List.of(new BatteryReport.Entry("2-head-on", failed, pairs.get(5)
+                .withoutAvoidance())))).contains("completed, protocol failed on drone 1, no collision w/o");
+    }
+
     @Test
     void theTableShowsEveryFigure() {
         String table = BatteryReport.statisticsTable(List.of(BatteryStatistics.of("2-head-on", pairs())));

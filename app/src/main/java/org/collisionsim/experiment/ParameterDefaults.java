@@ -1,0 +1,56 @@
+package org.collisionsim.experiment;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import org.collisionsim.api.InputException;
+import org.collisionsim.api.Parameter;
+import org.collisionsim.api.Parameters;
+
+/**
+ * Checks a plug-in's parameter defaults when it loads. A default is used as written wherever a file does not set its
+ * key, and written into a battery's protocol.properties, so one that no file could hold (the wrong type, out of
+ * range) would fail later as a bare NumberFormatException or blame a file the user never wrote. The check is the
+ * API's own: the defaults are written as a properties file and read back with {@link Parameters#load}.
+ */
+final class ParameterDefaults {
+
+    private ParameterDefaults() {
+    }
+
+    /** What is wrong with the first bad default of {@code parameters}, naming its key, or null when none is. */
+    static String problem(List<Parameter> parameters) throws IOException {
+        StringBuilder file = new StringBuilder();
+        Set<String> keys = new HashSet<>();
+        for (Parameter p : parameters) {
+            String value = p.defaultValue();
+            if (!keys.add(p.key())) {
+                return "parameter " + p.key() + " is listed twice";
+            }
+            if (value == null) {
+                return "parameter " + p.key() + " has no default";
+            }
+            if (!value.equals(value.strip()) || value.lines().count() > 1) {
+                // a file's value is read stripped, on one line: this default is not what a file would give
+                return "the default of " + p.key() + ", '" + value + "', has spaces around it or spans lines";
+            }
+            file.append(p.key()).append(" = ").append(value).append('\n');
+        }
+        Path defaults = Files.createTempFile("collisionsim-defaults", ".properties");
+        try {
+            Files.writeString(defaults, file);
+            Parameters.load(defaults, parameters);
+            return null;
+        } catch (InputException e) {
+            // the API's message after "file:line: " names the key and what is wrong
+            String prefix = defaults + ":" + e.line() + ": ";
+            return "the default of " + (e.getMessage().startsWith(prefix) ? e.getMessage().substring(prefix.length())
+                    : e.getMessage());
+        } finally {
+            Files.deleteIfExists(defaults);
+        }
+    }
+}
