@@ -27,12 +27,22 @@ public final class ParameterValues {
         return v;
     }
 
+    /** @throws IllegalArgumentException naming the key when its value is not a whole number */
     public long integer(String key) {
-        return Long.parseLong(text(key));
+        try {
+            return Long.parseLong(text(key));
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(key + ": not a whole number: '" + text(key) + "'", e);
+        }
     }
 
+    /** @throws IllegalArgumentException naming the key when its value is not a number */
     public double decimal(String key) {
-        return Double.parseDouble(text(key));
+        try {
+            return Double.parseDouble(text(key));
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(key + ": not a number: '" + text(key) + "'", e);
+        }
     }
 
     public Duration millis(String key) {

@@ -61,6 +61,7 @@ final class RunAssembly implements AutoCloseable {
                 Runner.uploads(spec.scenario(), spec.experiment().drones()), pluginRun(spec), listener, watchdog);
         experiment = new Experiment(spec.scenario(), spec.experiment(), loop, backend, controller, avoidance,
                 spec.medium(), spec.collisions(), listener, control);
+        spec.warnings().forEach(experiment::warn);
     }
 
     private static PluginRun pluginRun(RunSpec spec) {
