@@ -3,8 +3,10 @@ package org.collisionsim.api;
 /**
  * The protocol on one drone. The engine calls every method inline on the run's event loop thread, one call at a
  * time for all drones (timers and order outcomes included), so an instance needs no locks of its own. A method
- * that throws is reported once for that drone and ends the protocol on it only: the drone keeps its last order
- * and the run and the other drones go on. One that loops or blocks stops the whole run, so the engine's watchdog
+ * that throws is reported once for that drone and ends the protocol on it only: the engine puts the drone back on
+ * its mission if the protocol had taken it out (or lands it, if it cannot), its figures so far are kept, and the
+ * run (outcome {@code completed-with-failure}) and the other drones go on. One that loops or blocks stops the whole
+ * run, so the engine's watchdog
  * voids the run after 10 s of CPU time or 10 s of waiting. Never block: wait for an order with
  * {@code thenAccept}, not {@code join}.
  */
