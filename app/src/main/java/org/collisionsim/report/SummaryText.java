@@ -62,9 +62,10 @@ public final class SummaryText {
         }
         BeaconStats b = r.beacons();
         if (b.sent() > 0) {
-            sb.append(String.format(Locale.ROOT, "Beacons: %d sent, %d delivered, %d lost by the link model, "
-                    + "%d malformed, %d foreign%n", b.sent(), b.delivered(), b.lostByModel(), b.malformed(),
-                    b.foreign()));
+            // a datagram is judged once per other drone the medium knows: receptions, not datagrams, add up
+            sb.append(String.format(Locale.ROOT, "Beacons: %d sent; %d receptions judged by the link model: "
+                    + "%d delivered, %d lost; %d malformed, %d foreign%n", b.sent(), b.delivered() + b.lostByModel(),
+                    b.delivered(), b.lostByModel(), b.malformed(), b.foreign()));
         }
         ChannelReport channel = b.channel();
         if (!channel.isEmpty()) {

@@ -189,7 +189,10 @@ class ReportWriterTest {
                                 + "vertically",
                         "minimum separation:  4.0 m\n",
                         "  horizontal:        3.5 m (of drones closer than collision.altitudeM vertically)\n",
-                        "  vertical:          0.3 m (of drones closer than collision.distanceM horizontally)\n");
+                        "  vertical:          0.3 m (of drones closer than collision.distanceM horizontally)\n",
+                        // receptions, not datagrams, add up: 98 + 1
+                        "Beacons: 100 sent; 99 receptions judged by the link model: 98 delivered, 1 lost; "
+                                + "1 malformed, 2 foreign\n");
     }
 
     @Test
