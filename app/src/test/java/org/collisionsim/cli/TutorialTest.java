@@ -85,8 +85,9 @@ class TutorialTest {
         assertThat(flown.out).contains(logged.group(1));
 
         JsonNode d1 = new ObjectMapper().readTree(out.resolve("summary.json").toFile()).get("drones").get(0);
-        String json = String.format(Locale.ROOT, "`\"stateTimesS\": {\"NEAR\": %s}, ..., \"counters\": {\"encounters\": "
-                        + "%d, \"hellosSent\": %d}`", d1.get("stateTimesS").get("NEAR").asText(),
+        String json = String.format(Locale.ROOT, "`\"stateTimesS\": {\"NORMAL\": %s, \"NEAR\": %s}, ..., \"counters\": "
+                        + "{\"encounters\": %d, \"hellosSent\": %d}`", d1.get("stateTimesS").get("NORMAL").asText(),
+                d1.get("stateTimesS").get("NEAR").asText(),
                 d1.get("counters").get("encounters").asLong(), d1.get("counters").get("hellosSent").asLong());
         assertThat(doc).contains("summary.json, per drone:\n" + json);
     }

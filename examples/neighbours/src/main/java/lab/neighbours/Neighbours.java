@@ -89,6 +89,8 @@ final class Neighbours implements DroneProtocol {
     @Override
     public DroneStats stats(long untilNanos) {
         Map<String, Double> times = new LinkedHashMap<>();
+        // it never touches the flight: all of it is normal (the battery's "normal" column), NEAR a part of it
+        times.put(DroneStats.NORMAL, (untilNanos - drone.testStartNanos()) / 1e9);
         times.put("NEAR", nearNanos / 1e9);
         Map<String, Long> counters = new LinkedHashMap<>();
         counters.put("encounters", encounters);

@@ -35,6 +35,7 @@ class NeighboursTest {
         }
         // drone 1 hears drone 2's hello of the same second; the 300 m of overlap last 30 s, give or take a tick
         assertEquals(30, stats.get(1).stateTimesS().get("NEAR"), 1.0);
+        assertEquals(90, stats.get(1).stateTimesS().get(DroneStats.NORMAL), 1e-9); // the whole test
         assertEquals(91L, stats.get(1).counters().get("hellosSent"));
         assertEquals(List.of("drone 1: another drone is near"), swarm.drone(1).logLines());
     }
