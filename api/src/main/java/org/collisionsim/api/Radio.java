@@ -4,7 +4,7 @@ import java.nio.ByteBuffer;
 import java.util.List;
 
 /**
- * The drone's wireless interface: broadcasts reach the other drones that the run's link model lets hear them
+ * The drone's wireless interface: broadcasts (and datagrams to one drone) reach the other drones that the run's link model lets hear them
  * (range, 802.11a losses on the 3D distance), as the thesis' beacons do. No acknowledgement, no retry, no order
  * between senders: a radio, not a network.
  */
@@ -20,6 +20,17 @@ public interface Radio {
      * @throws IllegalArgumentException above {@link #MAX_PAYLOAD_BYTES}
      */
     boolean send(ByteBuffer payload);
+
+    /**
+     * Sends the bytes to drone {@code droneId} alone: on the air as a broadcast is (no acknowledgement, no retry),
+     * its reception judged by the link model as a broadcast's, and kept by that drone only.
+     *
+     * @return whether it went on the air, as for {@link #send}
+     * @throws IllegalArgumentException above {@link #MAX_PAYLOAD_BYTES}, or for an id that is not another drone of
+     *                                  the run
+     * @since 1.1.0
+     */
+    boolean sendTo(int droneId, ByteBuffer payload);
 
     /** Every datagram received since the previous call, oldest first; never blocks. */
     List<Datagram> receive();

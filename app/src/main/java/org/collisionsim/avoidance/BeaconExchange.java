@@ -79,6 +79,10 @@ public final class BeaconExchange {
             place(sender, frame.x(), frame.y(), frame.z());
         }
         int others = sender.positioned ? positionedCount - 1 : positionedCount;
+        if (frame.destinationId() != RadioFrame.BROADCAST) {
+            unicast(sender, frame, nowNanos);
+            return;
+        }
         decisions += others;
         if (!sender.positioned) {
             lostByModel += others; // no position yet: nobody can be judged in range
@@ -100,6 +104,28 @@ public final class BeaconExchange {
         }
         delivered += arrived;
         lostByModel += others - arrived;
+    }
+
+    /** A frame for one drone: its reception alone is judged (one draw), as it would be among a broadcast's. */
+    private void unicast(Node sender, RadioFrame frame, long nowNanos) {
+        Node r = byId.get((int) frame.destinationId());
+        if (r == null || !r.positioned || r == sender) {
+            return; // the addressee has not been on the air with a fix yet: nobody to judge
+        }
+        decisions++;
+        if (!sender.positioned) {
+            lostByModel++;
+            return;
+        }
+        double dx = r.x - sender.x;
+        double dy = r.y - sender.y;
+        double dz = r.z - sender.z;
+        if (link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng)) {
+            enqueue(r, new Datagram(frame.senderId(), nowNanos, ByteBuffer.wrap(frame.payload())));
+            delivered++;
+        } else {
+            lostByModel++;
+        }
     }
 
     /** Counts a frame the medium could not decode. */

@@ -13,6 +13,7 @@ import java.util.PriorityQueue;
 import java.util.SplittableRandom;
 import java.util.function.Supplier;
 import org.collisionsim.avoidance.BeaconExchange;
+import org.collisionsim.avoidance.RadioFrame;
 import org.collisionsim.api.UtmPoint;
 import org.collisionsim.link.Channel;
 import org.collisionsim.link.ChannelCounters;
@@ -80,17 +81,21 @@ final class ChannelCarrier {
         open++;
     }
 
-    /** Drone {@code droneId} broadcasts {@code payload} at {@code nowNanos}; its frame reaches the channel later. */
-    synchronized void send(int droneId, ByteBuffer payload, long nowNanos) {
+    /**
+     * Drone {@code droneId} puts {@code payload} on the air at {@code nowNanos}, for every drone or for
+     * {@code destinationId} alone (the others hear it on the channel, and drop it); its frame reaches the channel
+     * later.
+     */
+    synchronized void send(int droneId, short destinationId, ByteBuffer payload, long nowNanos) {
         if (channel == null) {
             open();
         }
         byte[] bytes = new byte[payload.remaining()];
         payload.duplicate().get(bytes);
-        Frame f = new Frame(nextFrameId++, droneId, bytes, nowNanos, new int[droneIds.size()]);
+        Frame f = new Frame(nextFrameId++, droneId, destinationId, bytes, nowNanos, new int[droneIds.size()]);
         onAir.put(f.id(), f);
         bySendTime.addLast(f);
-        exchange.carried(droneIds.size() - 1);
+        exchange.carried(destinationId == RadioFrame.BROADCAST ? droneIds.size() - 1 : 1);
         handOffs.add(new HandOff(nowNanos + jitter.nextLong(HOST_JITTER_NANOS + 1), f.id(), nodeOf.get(droneId),
                 bytes.length));
         catchUp(nowNanos);
@@ -127,8 +132,10 @@ final class ChannelCarrier {
                 if (f.bins()[r.receiver()] >= 0) {
                     tally.delivered(f.bins()[r.receiver()], r.atNanos() - f.sentNanos());
                 }
-                exchange.deliver(droneIds.get(r.receiver()),
-                        new Datagram(f.senderId(), r.atNanos(), ByteBuffer.wrap(f.payload())));
+                int receiver = droneIds.get(r.receiver());
+                if (f.destinationId() == RadioFrame.BROADCAST || f.destinationId() == receiver) {
+                    exchange.deliver(receiver, new Datagram(f.senderId(), r.atNanos(), ByteBuffer.wrap(f.payload())));
+                }
             }
         }
         if (atNanos != placedNanos) {
@@ -181,7 +188,7 @@ final class ChannelCarrier {
     }
 
     /** {@code bins}: per node, the distance bin of its possible reception (−1: none), filled at the hand-off. */
-    private record Frame(long id, int senderId, byte[] payload, long sentNanos, int[] bins) {
+    private record Frame(long id, int senderId, short destinationId, byte[] payload, long sentNanos, int[] bins) {
     }
 
     /** When a frame reaches the channel's MAC, after its host's delay. */

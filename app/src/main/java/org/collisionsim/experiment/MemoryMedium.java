@@ -23,12 +23,15 @@ final class MemoryMedium implements RadioMedium {
 
     private final BeaconExchange exchange;
     private final SimClock clock;
+    /** The run's drones are 1 to this: the addressees a datagram may have. */
+    private final int droneCount;
     /** Null for a per-beacon link model. */
     private final ChannelCarrier carrier;
 
-    MemoryMedium(BeaconExchange exchange, SimClock clock) {
+    MemoryMedium(BeaconExchange exchange, SimClock clock, int droneCount) {
         this.exchange = exchange;
         this.clock = clock;
+        this.droneCount = droneCount;
         this.carrier = exchange.link() instanceof SharedChannel c ? new ChannelCarrier(c, exchange) : null;
     }
 
@@ -68,15 +71,28 @@ final class MemoryMedium implements RadioMedium {
         }
 
         @Override
-        public synchronized boolean send(ByteBuffer payload) {
+        public boolean send(ByteBuffer payload) {
+            return put(RadioFrame.BROADCAST, payload);
+        }
+
+        @Override
+        public boolean sendTo(int to, ByteBuffer payload) {
+            if (to == droneId || to < 1 || to > droneCount) {
+                throw new IllegalArgumentException("drone " + droneId + " cannot send to drone " + to
+                        + " (the run's drones are 1 to " + droneCount + ")");
+            }
+            return put((short) to, payload);
+        }
+
+        private synchronized boolean put(short destinationId, ByteBuffer payload) {
             RadioFrame.requireFits(payload);
             if (closed) {
                 return false;
             }
             if (carrier != null) {
-                carrier.send(droneId, payload, clock.nanos());
+                carrier.send(droneId, destinationId, payload, clock.nanos());
             } else {
-                RadioFrame.encode(droneId, position.get(), payload, frame);
+                RadioFrame.encode(droneId, position.get(), destinationId, payload, frame);
                 Optional<RadioFrame> onAir = RadioFrame.decode(frame);
                 if (onAir.isPresent()) {
                     exchange.receive(onAir.get(), clock.nanos());

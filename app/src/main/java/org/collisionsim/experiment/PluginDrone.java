@@ -59,6 +59,11 @@ final class PluginDrone implements DroneContext {
         }
 
         @Override
+        public boolean sendTo(int droneId, ByteBuffer payload) {
+            return false;
+        }
+
+        @Override
         public List<Datagram> receive() {
             return List.of();
         }

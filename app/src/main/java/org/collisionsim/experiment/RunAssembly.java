@@ -55,7 +55,8 @@ final class RunAssembly implements AutoCloseable {
         backend = vehicles;
         controller = mav;
         BeaconExchange exchange = new BeaconExchange(spec.link(), new SplittableRandom(spec.experiment().seed()));
-        RadioMedium medium = spec.protocol().usesRadio() ? new MemoryMedium(exchange, loop) : null;
+        RadioMedium medium = spec.protocol().usesRadio() ? new MemoryMedium(exchange, loop,
+                spec.experiment().drones()) : null;
         Utm utm = Utm.containing(spec.scenario().mission(1).start());
         Avoidance avoidance = new PluginAvoidance(spec.protocol(), medium, loop, utm,
                 Runner.uploads(spec.scenario(), spec.experiment().drones()), pluginRun(spec), listener, watchdog);

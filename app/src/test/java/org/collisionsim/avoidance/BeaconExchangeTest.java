@@ -21,7 +21,8 @@ class BeaconExchangeTest {
 
     /** A frame of drone {@code id} at (x, y), its payload the number {@code seq}. */
     private static RadioFrame frame(int id, int seq, double x, double y) {
-        return new RadioFrame((short) id, true, (float) x, (float) y, 20f, ByteBuffer.allocate(4).putInt(seq).array());
+        return new RadioFrame((short) id, true, (float) x, (float) y, 20f, RadioFrame.BROADCAST,
+                ByteBuffer.allocate(4).putInt(seq).array());
     }
 
     private static BeaconExchange exchange(LinkModel link) {
@@ -47,6 +48,35 @@ class BeaconExchangeTest {
         assertThat(heard(ex.take(3))).containsExactly("1:1");
         assertThat(ex.take(99)).isEmpty();
         assertThat(ex.stats()).isEqualTo(new BeaconExchange.Stats(4, 0 + 1 + 2 + 2, 5, 0, 0, 0, 0));
+    }
+
+    /** A datagram to one drone: only its reception is judged, and only it keeps the datagram. */
+    @Test
+    void aFrameForOneDroneReachesThatDroneAlone() {
+        BeaconExchange ex = exchange(new FixedRange(100));
+        ex.receive(frame(1, 0, 0, 0), clock.nanos());
+        ex.receive(frame(2, 0, 10, 0), clock.nanos());
+        ex.receive(frame(3, 0, 0, 10), clock.nanos());
+        ex.take(1);
+        ex.take(2);
+        ex.take(3);
+        BeaconExchange.Stats before = ex.stats();
+        ex.receive(new RadioFrame((short) 1, true, 0, 0, 20f, (short) 3, ByteBuffer.allocate(4).putInt(7).array()),
+                clock.nanos());
+        // to a drone out of range (150 m away) and to one the medium has never heard of: judged and lost, or not judged
+        ex.receive(new RadioFrame((short) 2, true, 160, 0, 20f, (short) 1, ByteBuffer.allocate(4).putInt(8).array()),
+                clock.nanos());
+        ex.receive(new RadioFrame((short) 1, true, 0, 0, 20f, (short) 9, ByteBuffer.allocate(4).putInt(9).array()),
+                clock.nanos());
+
+        assertThat(heard(ex.take(3))).containsExactly("1:7");
+        assertThat(ex.take(2)).isEmpty();
+        assertThat(ex.take(1)).isEmpty();
+        BeaconExchange.Stats after = ex.stats();
+        assertThat(after.beacons() - before.beacons()).isEqualTo(3);
+        assertThat(after.decisions() - before.decisions()).as("one reception judged per addressed frame").isEqualTo(2);
+        assertThat(after.delivered() - before.delivered()).isEqualTo(1);
+        assertThat(after.lostByModel() - before.lostByModel()).isEqualTo(1);
     }
 
     @Test
@@ -111,7 +141,7 @@ class BeaconExchangeTest {
     void aFrameWithoutPositionReachesNobodyUntilItsSenderIsPlaced() {
         BeaconExchange ex = exchange(new Unrestricted());
         ex.receive(frame(2, 0, 0, 0), clock.nanos());
-        ex.receive(new RadioFrame((short) 1, false, 0, 0, 0, new byte[0]), clock.nanos());
+        ex.receive(new RadioFrame((short) 1, false, 0, 0, 0, RadioFrame.BROADCAST, new byte[0]), clock.nanos());
         assertThat(ex.take(2)).isEmpty();
         assertThat(ex.stats().lostByModel()).isEqualTo(1);
     }

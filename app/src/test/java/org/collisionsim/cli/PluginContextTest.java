@@ -2,6 +2,8 @@ package org.collisionsim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeAll;
@@ -22,7 +24,9 @@ class PluginContextTest {
 
             import java.io.IOException;
             import java.io.UncheckedIOException;
-            import java.nio.file.Files;
+            import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.file.Files;
             import java.nio.file.Path;
             import java.util.List;
             import java.util.Map;
@@ -67,9 +71,56 @@ class PluginContextTest {
             }
             """;
 
+    /**
+     * Drone 1 whispers to the last drone every second, the others broadcast (a drone the medium has never heard is
+     * nowhere, and hears nothing); every drone counts what it hears from drone 1.
+     */
+    private static final String WHISPER = """
+            package lab;
+
+            import java.nio.ByteBuffer;
+            import java.nio.file.Path;
+            import java.time.Duration;
+            import java.util.List;
+            import java.util.Map;
+            import org.collisionsim.api.*;
+
+            public final class Whisper implements ProtocolFactory {
+                public String name() { return "whisper"; }
+                public String description() { return "Drone 1 talks to the last drone alone"; }
+                public List<Parameter> parameters() { return List.of(); }
+
+                public Protocol configure(Path file) throws InputException {
+                    Parameters.load(file, List.of());
+                    return new ConfiguredProtocol("whisper", Map.of(), false, drone -> new DroneProtocol() {
+                        long whispered, heardFromOne;
+
+                        public void testStarted() {
+                            drone.every(Duration.ofSeconds(1), () -> {
+                                if (drone.droneId() != 1) {
+                                    drone.radio().send(ByteBuffer.allocate(1)); // the medium knows a drone that talks
+                                } else if (drone.radio().sendTo(drone.droneCount(), ByteBuffer.allocate(8))) {
+                                    whispered++;
+                                }
+                                for (Datagram d : drone.radio().receive()) {
+                                    heardFromOne += d.senderId() == 1 ? 1 : 0;
+                                }
+                            });
+                        }
+
+                        public DroneStats stats(long untilNanos) {
+                            return new DroneStats(Map.of(), Map.of("whispered", whispered, "heardFromOne",
+                                    heardFromOne));
+                        }
+                    });
+                }
+            }
+            """;
+
     @TempDir
     static Path build;
     static Path jar;
+    static Path whisper;
 
     @TempDir
     Path temp;
@@ -77,6 +128,26 @@ class PluginContextTest {
     @BeforeAll
     static void buildThePlugin() throws Exception {
         jar = PluginJars.build(build, "lab", "Facts", SOURCE);
+        whisper = PluginJars.build(build.resolve("whisper"), "lab", "Whisper", WHISPER);
+    }
+
+    /** A datagram to one drone reaches it alone, on the in-memory medium and over a shared channel alike. */
+    @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
+    void aDatagramToOneDroneReachesThatDroneAlone() throws Exception {
+        for (String link : new String[] {"unrestricted", "csma"}) {
+            Path out = temp.resolve("whisper-" + link);
+            Cli.Result r = Cli.execute("run", "missions/multi/3-head-on-and-crossing", "--protocol", "whisper",
+                    "--protocol-jar", whisper.toString(), "--link", link, "--collisions", "record", "--out",
+                    out.toString());
+            assertThat(r.exit()).as(r.err()).isIn(0, 3);
+            JsonNode drones = new ObjectMapper().readTree(out.resolve("summary.json").toFile()).get("drones");
+            long whispered = drones.get(0).get("counters").get("whispered").asLong();
+            assertThat(whispered).as(link).isGreaterThan(10);
+            assertThat(drones.get(1).get("counters").get("heardFromOne").asLong()).as(link).isZero();
+            assertThat(drones.get(2).get("counters").get("heardFromOne").asLong()).as(link)
+                    .isBetween(1L, whispered);
+        }
     }
 
     private Path fly(String name, String seed, String config) throws Exception {

@@ -101,7 +101,7 @@ class ChannelCarrierTest {
     }
 
     private static MemoryMedium medium(LinkModel link, ManualClock clock) {
-        return new MemoryMedium(new BeaconExchange(link, new SplittableRandom(1)), clock);
+        return new MemoryMedium(new BeaconExchange(link, new SplittableRandom(1)), clock, 1000);
     }
 
     private static UtmPoint at(double eastingM) {

@@ -22,7 +22,7 @@ class PluginAvoidanceTest {
         GeoPoint home = new GeoPoint(39.48, -0.35, 0);
         try (EventLoop loop = EventLoop.virtual(); CallbackWatchdog watchdog = new CallbackWatchdog()) {
             PluginAvoidance avoidance = new PluginAvoidance(ProtocolCatalog.builtIn().find("thesis").configure(null),
-                    new MemoryMedium(new BeaconExchange(new Unrestricted(), new SplittableRandom(1)), loop), loop,
+                    new MemoryMedium(new BeaconExchange(new Unrestricted(), new SplittableRandom(1)), loop, 1), loop,
                     Utm.containing(home), Map.of(1, List.of(MissionItem.waypoint(home))),
                     new PluginRun(1, Map.of(1, 10.0), 1, null), ExperimentListener.SILENT, watchdog);
 

@@ -3,7 +3,6 @@ package org.collisionsim.testkit;
 import java.nio.ByteBuffer;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.function.Consumer;
 import org.collisionsim.api.Datagram;
 import org.collisionsim.api.Radio;
 
@@ -14,23 +13,45 @@ import org.collisionsim.api.Radio;
  */
 public final class FakeRadio implements Radio {
 
-    private final List<ByteBuffer> sent = new ArrayList<>();
-    private final List<Datagram> inbox = new ArrayList<>();
-    private final Consumer<ByteBuffer> air;
-    private boolean on = true;
-
-    /** A radio whose broadcasts go nowhere but {@link #sent()}. */
-    public FakeRadio() {
-        this(b -> { });
+    /** Where a datagram goes: {@link #EVERYONE}, or one drone's id. */
+    public interface Air {
+        void carry(int destinationId, ByteBuffer payload);
     }
 
-    /** A radio whose broadcasts also go to {@code air} (a copy, read-only). */
-    public FakeRadio(Consumer<ByteBuffer> air) {
+    /** The destination of a broadcast. */
+    public static final int EVERYONE = 0;
+
+    private final List<ByteBuffer> sent = new ArrayList<>();
+    private final List<Integer> destinations = new ArrayList<>();
+    private final List<Datagram> inbox = new ArrayList<>();
+    private final Air air;
+    private boolean on = true;
+
+    /** A radio whose datagrams go nowhere but {@link #sent()}. */
+    public FakeRadio() {
+        this((to, b) -> { });
+    }
+
+    /** A radio whose datagrams also go to {@code air} (a copy, read-only). */
+    public FakeRadio(Air air) {
         this.air = air;
     }
 
     @Override
     public boolean send(ByteBuffer payload) {
+        return put(EVERYONE, payload);
+    }
+
+    /** As the engine's: any id but 0 is taken (a {@link Swarm} refuses one that is not another drone's). */
+    @Override
+    public boolean sendTo(int droneId, ByteBuffer payload) {
+        if (droneId == EVERYONE) {
+            throw new IllegalArgumentException("no drone has id 0");
+        }
+        return put(droneId, payload);
+    }
+
+    private boolean put(int destinationId, ByteBuffer payload) {
         if (payload.remaining() > MAX_PAYLOAD_BYTES) {
             throw new IllegalArgumentException("payload of " + payload.remaining() + " bytes, above "
                     + MAX_PAYLOAD_BYTES);
@@ -40,7 +61,8 @@ public final class FakeRadio implements Radio {
         }
         ByteBuffer copy = ByteBuffer.allocate(payload.remaining()).put(payload.duplicate()).flip().asReadOnlyBuffer();
         sent.add(copy);
-        air.accept(copy);
+        destinations.add(destinationId);
+        air.carry(destinationId, copy);
         return true;
     }
 
@@ -64,5 +86,10 @@ public final class FakeRadio implements Radio {
     /** Every payload that went on the air, oldest first. */
     public List<ByteBuffer> sent() {
         return List.copyOf(sent);
+    }
+
+    /** Where each of {@link #sent()} went: {@link #EVERYONE}, or a drone's id. */
+    public List<Integer> destinations() {
+        return List.copyOf(destinations);
     }
 }

@@ -16,7 +16,8 @@ import org.collisionsim.api.Protocol;
 /**
  * A few drones in one process for a protocol's unit tests: a {@link FakeDrone} each on one {@link ManualClock}, and
  * an air between their radios that hands every broadcast to every other drone within {@code rangeM} (3D, the
- * positions the test gave them) at the time it was sent, the loopback medium's rule. The protocol is made and called
+ * positions the test gave them) at the time it was sent, the loopback medium's rule, and a datagram sent to one
+ * drone to that drone alone, if in range. The protocol is made and called
  * as the engine does: {@link #start()} once every drone has a position, then {@link #startTest()},
  * {@link #advance(Duration)} as often as the test likes, {@link #finishTest()}. Drones are numbered from 1.
  */
@@ -45,7 +46,7 @@ public final class Swarm {
         GeoPoint origin = positions.get(0);
         for (int i = 0; i < positions.size(); i++) {
             int sender = i + 1;
-            FakeRadio radio = new FakeRadio(payload -> broadcast(sender, payload));
+            FakeRadio radio = new FakeRadio((to, payload) -> carry(sender, to, payload));
             FakeDrone d = new FakeDrone(sender, clock, origin, radio);
             d.placeAt(positions.get(i), 0, 0, "STABILIZE");
             d.setDroneCount(positions.size());
@@ -54,10 +55,15 @@ public final class Swarm {
         }
     }
 
-    private void broadcast(int sender, ByteBuffer payload) {
+    private void carry(int sender, int destinationId, ByteBuffer payload) {
+        if (destinationId != FakeRadio.EVERYONE && (destinationId == sender || destinationId > drones.size())) {
+            throw new IllegalArgumentException("drone " + sender + " cannot send to drone " + destinationId
+                    + " (the swarm's drones are 1 to " + drones.size() + ")");
+        }
         FakeDrone from = drone(sender);
         for (FakeDrone to : drones) {
-            if (to != from && from.state().utm().distance3dM(to.state().utm()) <= rangeM) {
+            boolean addressed = destinationId == FakeRadio.EVERYONE || destinationId == to.droneId();
+            if (to != from && addressed && from.state().utm().distance3dM(to.state().utm()) <= rangeM) {
                 radios.get(to.droneId() - 1).deliver(new Datagram(sender, clock.nowNanos(), payload));
             }
         }

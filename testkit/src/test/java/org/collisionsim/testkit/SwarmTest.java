@@ -97,6 +97,20 @@ class SwarmTest {
     }
 
     @Test
+    void aDatagramToOneDroneReachesItAlone() {
+        Swarm swarm = new Swarm(hello(), List.of(north(0), north(30), north(60)));
+        swarm.start();
+        swarm.radio(1).sendTo(3, ByteBuffer.allocate(8));
+        assertThat(swarm.radio(1).destinations()).containsExactly(3);
+        assertThat(swarm.radio(3).receive()).extracting(Datagram::senderId).containsExactly(1);
+        assertThat(swarm.radio(2).receive()).isEmpty();
+        assertThatThrownBy(() -> swarm.radio(1).sendTo(4, ByteBuffer.allocate(1)))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("1 to 3");
+        assertThatThrownBy(() -> swarm.radio(1).sendTo(1, ByteBuffer.allocate(1)))
+                .isInstanceOf(IllegalArgumentException.class);
+    }
+
+    @Test
     void aRefusedOrderAndTimersThatAreCancelledOrDueAtTheSameTime() {
         ManualClock clock = new ManualClock();
         FakeDrone d = new FakeDrone(7, clock, HOME, new FakeRadio());
