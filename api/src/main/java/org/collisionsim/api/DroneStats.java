@@ -12,8 +12,10 @@ import java.util.Map;
  *                    {@value #NORMAL} is the time it left the mission alone (the battery's "normal" column)
  * @param counters    whatever it counts, by name, in the order to show them; {@value #RISKS_SOLVED} also fills
  *                    the results' {@code risksSolved} field
+ * @param measures    what it measures that is no count (a mean delay, a ratio), by name, in the order to show
+ *                    them @since 1.1.0
  */
-public record DroneStats(Map<String, Double> stateTimesS, Map<String, Long> counters) {
+public record DroneStats(Map<String, Double> stateTimesS, Map<String, Long> counters, Map<String, Double> measures) {
 
     public static final String NORMAL = "NORMAL";
     public static final String RISKS_SOLVED = "risksSolved";
@@ -23,5 +25,11 @@ public record DroneStats(Map<String, Double> stateTimesS, Map<String, Long> coun
     public DroneStats {
         stateTimesS = Collections.unmodifiableMap(new LinkedHashMap<>(stateTimesS));
         counters = Collections.unmodifiableMap(new LinkedHashMap<>(counters));
+        measures = Collections.unmodifiableMap(new LinkedHashMap<>(measures));
+    }
+
+    /** State times and counters, no measures (the API's first form). */
+    public DroneStats(Map<String, Double> stateTimesS, Map<String, Long> counters) {
+        this(stateTimesS, counters, Map.of());
     }
 }

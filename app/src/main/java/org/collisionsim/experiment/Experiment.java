@@ -535,7 +535,7 @@ public final class Experiment {
             drones.add(new DroneResult(r.id, r.speedMps, flight, r.landed(), r.waypointsReached(), states,
                     (int) (long) stats.counters().getOrDefault(DroneStats.RISKS_SOLVED, 0L),
                     avoidance.emergencyLanded(r.id), r.track(), stats.counters(), avoidance.failure(r.id),
-                    r.drone.resends()));
+                    r.drone.resends(), stats.measures()));
         }
         List<CollisionRecord> reported = collisions.stream()
                 .map(c -> c.atTimeS(c.timeS() * ownClock.getOrDefault(c.droneA(), 1.0))).toList();

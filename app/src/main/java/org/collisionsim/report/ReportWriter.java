@@ -155,6 +155,10 @@ public final class ReportWriter {
             n.put("emergencyLanded", d.emergencyLanded());
             ObjectNode counters = n.putObject("counters");
             d.counters().forEach(counters::put);
+            if (!d.measures().isEmpty()) {
+                ObjectNode measures = n.putObject("measures");
+                d.measures().forEach(measures::put);
+            }
             if (!d.protocolFailure().isEmpty()) {
                 n.put("protocolFailure", d.protocolFailure());
             }
@@ -227,10 +231,12 @@ public final class ReportWriter {
             d.path("stateTimesS").fields().forEachRemaining(e -> states.put(e.getKey(), e.getValue().asDouble()));
             Map<String, Long> counters = new LinkedHashMap<>();
             d.path("counters").fields().forEachRemaining(e -> counters.put(e.getKey(), e.getValue().asLong()));
+            Map<String, Double> measures = new LinkedHashMap<>();
+            d.path("measures").fields().forEachRemaining(e -> measures.put(e.getKey(), e.getValue().asDouble()));
             drones.add(new DroneResult(d.path("id").asInt(), d.path("speedMps").asDouble(),
                     d.path("flightTimeS").asDouble(), d.path("landed").asBoolean(), d.path("waypointsReached").asInt(),
                     states, d.path("risksSolved").asInt(), d.path("emergencyLanded").asBoolean(), List.of(), counters,
-                    d.path("protocolFailure").asText(""), d.path("mavlinkResends").asLong()));
+                    d.path("protocolFailure").asText(""), d.path("mavlinkResends").asLong(), measures));
         }
         List<CollisionRecord> collisions = new ArrayList<>();
         for (JsonNode c : r.path("collisions")) {

@@ -72,7 +72,7 @@ public final class ResultsReader {
             List<TrackSample> track = track(dir.resolve("drone-" + d.id() + ".csv"));
             drones.add(new DroneResult(d.id(), d.speedMps(), d.flightTimeS(), d.landed(), d.waypointsReached(),
                     d.stateTimesS(), d.risksSolved(), d.emergencyLanded(), track, d.counters(), d.protocolFailure(),
-                    d.mavlinkResends()));
+                    d.mavlinkResends(), d.measures()));
         }
         RunResult withTracks = new RunResult(r.scenario(), r.backend(), r.protocol(), r.speedup(), r.seed(),
                 r.outcome(), r.abortReason(), r.testDurationS(), drones, r.collisions(), r.minSeparationM(),

@@ -49,6 +49,12 @@ public final class SummaryText {
             if (!d.counters().isEmpty()) {
                 sb.append("    counters ").append(counters(d)).append('\n');
             }
+            if (!d.measures().isEmpty()) {
+                StringBuilder m = new StringBuilder();
+                d.measures().forEach((k, v) -> m.append(m.length() == 0 ? "" : ", ").append(k).append('=')
+                        .append(String.format(Locale.ROOT, "%.3f", v)));
+                sb.append("    measures ").append(m).append('\n');
+            }
             if (!d.protocolFailure().isEmpty()) {
                 sb.append("    ").append(d.protocolFailure()).append('\n');
             }

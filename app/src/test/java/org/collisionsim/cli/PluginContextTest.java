@@ -65,7 +65,9 @@ import java.nio.file.Files;
                             }
                         }
 
-                        public DroneStats stats(long untilNanos) { return DroneStats.NONE; }
+                        public DroneStats stats(long untilNanos) {
+                            return new DroneStats(Map.of(), Map.of(), Map.of("landedAtS", landedAt / 1e9));
+                        }
                     });
                 }
             }
@@ -173,6 +175,12 @@ import java.nio.file.Files;
         assertThat(two).as("another drone, another stream").isNotEqualTo(one).startsWith("drones=2\n");
         assertThat(Files.readString(again.resolve("protocol-files/drone-1/facts.txt"))).isEqualTo(one);
         assertThat(Files.readString(other.resolve("protocol-files/drone-1/facts.txt"))).isNotEqualTo(one);
+        // a measure, not a count: in summary.json and summary.txt, as the protocol gave it
+        double landedAtS = new ObjectMapper().readTree(first.resolve("summary.json").toFile()).get("drones").get(0)
+                .get("measures").get("landedAtS").asDouble();
+        assertThat(landedAtS).isGreaterThan(100);
+        assertThat(Files.readString(first.resolve("summary.txt")))
+                .contains(String.format(java.util.Locale.ROOT, "    measures landedAtS=%.3f%n", landedAtS));
     }
 
     @Test
