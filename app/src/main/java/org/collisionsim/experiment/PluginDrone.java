@@ -437,7 +437,12 @@ final class PluginDrone implements DroneContext {
             OrderOutcome o = outcome(r, t);
             call("order outcome", () -> out.complete(o));
         });
-        return out.minimalCompletionStage();
+        // what the plug-in chains on it runs inside that callback, but a future keeps a throw to itself
+        return new GuardedStage<>(out, t -> {
+            if (!failed) {
+                fail("threw " + t + " in an order's outcome");
+            }
+        });
     }
 
     static OrderOutcome outcome(CommandResult r, Throwable t) {

@@ -88,11 +88,14 @@ class ProtocolPluginTest {
                                 drone.stop();
                             } else {
                                 UtmPoint p = drone.state().utm();
-                                drone.moveTo(drone.toGeo(new UtmPoint(p.eastingM() + 30, p.northingM(), p.altM(), p.zone(),
-                                        p.south())));
+                                var aside = drone.moveTo(drone.toGeo(new UtmPoint(p.eastingM() + 30, p.northingM(),
+                                        p.altM(), p.zone(), p.south())));
+                                if (v.text("fault").equals("aside-outcome")) {
+                                    aside.thenAccept(o -> { throw new IllegalStateException("boom in its outcome"); });
+                                }
                             }
                         }
-                        if (ms >= 102_000) {
+                        if (ms >= 102_000 && !v.text("fault").equals("aside-outcome")) {
                             throw new IllegalStateException("boom out of its mission");
                         }
                     }
@@ -304,6 +307,20 @@ class ProtocolPluginTest {
         assertThat(Files.readString(temp.resolve("out").resolve("summary.txt"))).contains(
                 "outcome:             completed-with-failure",
                 "protocol failed on:  drone 1 (the drone flew on without it)");
+    }
+
+    /**
+     * A throw in what it chained on an order's outcome (a future would keep it to itself) fails it as a throw in any
+     * callback does: the drone goes back to its mission and the run completes with the failure.
+     */
+    @Test
+    @ResourceLock(Cli.ONE_FLIGHT_AT_A_TIME)
+    void aThrowInWhatItChainedOnAnOrderIsAFailureToo() throws Exception {
+        JsonNode summary = fly("fault = aside-outcome\n", Outcome.COMPLETED_WITH_FAILURE);
+        assertFaultOnDroneOne(summary, "threw java.lang.IllegalStateException: boom in its outcome in an order's "
+                + "outcome");
+        assertThat(summary.get("drones").get(0).get("protocolFailure").asText())
+                .endsWith("; the engine put it back on its mission");
     }
 
     /** Its stats throw too after it failed: the drone's figures are empty, and its failure line says so. */
