@@ -117,10 +117,7 @@ public final class BeaconExchange {
             lostByModel++;
             return;
         }
-        double dx = r.x - sender.x;
-        double dy = r.y - sender.y;
-        double dz = r.z - sender.z;
-        if (link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng)) {
+        if (reaches(sender, r)) {
             enqueue(r, new Datagram(frame.senderId(), nowNanos, ByteBuffer.wrap(frame.payload())));
             delivered++;
         } else {
@@ -182,15 +179,20 @@ public final class BeaconExchange {
             if (r == sender) {
                 continue;
             }
-            double dx = r.x - sender.x;
-            double dy = r.y - sender.y;
-            double dz = r.z - sender.z;
-            if (link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng)) {
+            if (reaches(sender, r)) {
                 enqueue(r, datagram);
                 arrived++;
             }
         }
         return arrived;
+    }
+
+    /** The link model's draw for one reception, on the 3D distance between the two. */
+    private boolean reaches(Node sender, Node r) {
+        double dx = r.x - sender.x;
+        double dy = r.y - sender.y;
+        double dz = r.z - sender.z;
+        return link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng);
     }
 
     private void enqueue(Node r, Datagram datagram) {

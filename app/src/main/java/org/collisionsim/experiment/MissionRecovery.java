@@ -2,7 +2,6 @@ package org.collisionsim.experiment;
 
 import java.util.concurrent.CompletableFuture;
 import org.collisionsim.mavlink.Action;
-import org.collisionsim.mavlink.CopterMode;
 
 /**
  * What the engine does with a drone whose protocol failed after giving it orders (a stop, a move aside, a speed): it
@@ -22,12 +21,10 @@ final class MissionRecovery {
 
     /** Gives the orders; completes, on the run's loop, with what became of the drone in a few words. */
     CompletableFuture<String> start() {
-        // AUTO before the release, as resumeMission: released in LOITER, even for a moment, the drone would sink
-        return action.setMode(CopterMode.AUTO).thenCompose(auto -> auto.ok()
-                ? action.releaseControl().thenCompose(released -> action.setSpeed(missionSpeedMps))
-                        .thenApply(speed -> "the engine put it back on its mission" + (speed.ok() ? ""
-                                : " (its mission speed refused: " + speed + ")"))
-                : action.land().thenApply(land -> "it refused AUTO (" + auto + "), so the engine landed it"
+        return action.resumeMission().thenCompose(resumed -> resumed.ok()
+                ? action.setSpeed(missionSpeedMps).thenApply(speed -> "the engine put it back on its mission"
+                        + (speed.ok() ? "" : " (its mission speed refused: " + speed + ")"))
+                : action.land().thenApply(land -> "it refused AUTO (" + resumed + "), so the engine landed it"
                         + (land.ok() ? "" : " (LAND: " + land + ")")));
     }
 }

@@ -402,10 +402,8 @@ final class PluginDrone implements DroneContext {
 
     @Override
     public CompletionStage<OrderOutcome> resumeMission() {
-        // AUTO first: released in LOITER, even for a moment, the drone would sink (no throttle); if AUTO is
-        // refused it keeps hovering under control, and the experiment's stall check ends the run.
-        return outcome(() -> drone.action().setMode(CopterMode.AUTO)
-                .thenCompose(r -> r.ok() ? drone.action().releaseControl() : CompletableFuture.completedFuture(r)));
+        // AUTO refused: the drone keeps hovering under control, and the experiment's stall check ends the run
+        return outcome(drone.action()::resumeMission);
     }
 
     @Override

@@ -156,6 +156,15 @@ public final class Action {
                 .thenCompose(next(lands, () -> setMode(CopterMode.AUTO)));
     }
 
+    /**
+     * Back to the mission: AUTO first, then the throttle override released. Released in LOITER, even for a moment,
+     * the drone would sink (no throttle); if AUTO is refused it keeps hovering under control.
+     */
+    public CompletableFuture<CommandResult> resumeMission() {
+        return setMode(CopterMode.AUTO)
+                .thenCompose(r -> r.ok() ? releaseControl() : CompletableFuture.completedFuture(r));
+    }
+
     public CompletableFuture<CommandResult> stop() {
         int lands = landOrders;
         return takeControl().thenCompose(next(lands, () -> setMode(CopterMode.LOITER)));
