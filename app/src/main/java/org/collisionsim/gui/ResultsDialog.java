@@ -193,8 +193,9 @@ final class ResultsDialog extends JDialog {
         if (!Double.isNaN(r.minSeparationM())) {
             s.append(String.format(Locale.ROOT, "; minimum separation %.1f m", r.minSeparationM()));
         }
-        s.append(String.format(Locale.ROOT, "<br>beacons %d sent, %d delivered, %d lost", r.beacons().sent(),
-                r.beacons().delivered(), r.beacons().lostByModel()));
+        // receptions, not datagrams, add up (as in summary.txt)
+        s.append(String.format(Locale.ROOT, "<br>beacons %d sent; receptions %d delivered, %d lost",
+                r.beacons().sent(), r.beacons().delivered(), r.beacons().lostByModel()));
         if (r.pacing() != null) {
             s.append("<br>pacing: ").append(r.pacing().describe());
         }
