@@ -5,6 +5,7 @@ package org.collisionsim.api;
  * A drone's latest telemetry, immutable.
  *
  * @param positionNanos   simulation time the position was reported
+ * @param climbMps        vertical speed, positive up
  * @param position        latitude, longitude and altitude relative to home; null before the first fix
  * @param utm             the same in the run's UTM projection; null before the first fix
  * @param headingDeg      0 north, clockwise

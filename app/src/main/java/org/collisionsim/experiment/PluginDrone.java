@@ -16,14 +16,18 @@ import java.util.concurrent.CompletionException;
 import java.util.concurrent.CompletionStage;
 import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeoutException;
+import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 import java.util.random.RandomGenerator;
 import java.util.regex.Pattern;
 import org.collisionsim.clock.SimScheduler;
 import org.collisionsim.api.GeoPoint;
+import org.collisionsim.api.Manoeuvre;
+import org.collisionsim.geo.Geodesy;
 import org.collisionsim.geo.Utm;
 import org.collisionsim.api.UtmPoint;
+import org.collisionsim.mavlink.Action;
 import org.collisionsim.mavlink.CommandResult;
 import org.collisionsim.mavlink.CopterMode;
 import org.collisionsim.mavlink.Drone;
@@ -71,13 +75,27 @@ final class PluginDrone implements DroneContext {
 
     /** Mixed with the run's seed and the drone's id for the protocol's random numbers, apart from the link's. */
     private static final long PROTOCOL_STREAM = 0x5DEECE66DL;
+    /** An arrival: within this of the target (3-D, or in altitude), settled under this speed (SITL: docs/orders-notes.md). */
+    private static final double ARRIVED_WITHIN_M = 1.0;
+    private static final double SETTLED_MPS = 0.3;
+    /** The bound on an arrival: this, plus per metre to go. */
+    private static final double ARRIVAL_BASE_S = 30;
+    private static final double FLY_S_PER_M = 1;
+    private static final double CLIMB_S_PER_M = 2;
+    /** What a climb in the mission asks at most (ArduCopter 3.5 limits it to PILOT_VELZ_MAX, 2.5 m/s by default). */
+    private static final double CLIMB_LIMIT_MPS = 2.5;
+    /** A climb hands the drone back to its mission this close to the altitude. */
+    private static final double CLIMB_TOLERANCE_M = 0.3;
+    private static final Duration ARRIVAL_POLL = Duration.ofMillis(100);
     private static final Pattern PLAIN_NAME = Pattern.compile("[A-Za-z0-9_-][A-Za-z0-9._-]*");
 
     private final Drone drone;
     private final PluginRun run;
     private final RandomGenerator random;
     private final Utm utm;
-    private final List<Waypoint> mission;
+    /** The mission on the drone (an altitude change uploads it again), and its positional items as the API's. */
+    private List<MissionItem> upload;
+    private List<Waypoint> mission;
     private final int missionItems;
     private final SimScheduler scheduler;
     private final RadioMedium.DroneRadio radio;
@@ -103,6 +121,10 @@ final class PluginDrone implements DroneContext {
     private boolean ordersClosed;
     /** It gave an order: the drone may be out of its mission (stopped, aside, slower) when it fails. */
     private boolean ordered;
+    /** The horizontal speed its mission is flown at: planned, then what it last set. */
+    private double missionSpeedMps;
+    /** The manoeuvre whose arrival is awaited, null when none is: the next order ends it. */
+    private Arrival awaited;
     /** Its view threw once: said then, not at every snapshot. */
     private boolean viewThrew;
     /**
@@ -134,15 +156,21 @@ final class PluginDrone implements DroneContext {
         this.protocolName = protocolName;
         this.label = "protocol " + protocolName + " on drone " + drone.id();
         this.onFailure = onFailure;
+        this.missionItems = upload.size();
+        this.missionSpeedMps = run.plannedSpeedsMps().getOrDefault(drone.id(), Double.NaN);
+        uploaded(upload);
+    }
+
+    private void uploaded(List<MissionItem> items) {
+        upload = List.copyOf(items);
         List<Waypoint> route = new ArrayList<>();
-        for (int seq = 0; seq < upload.size(); seq++) {
-            MissionItem item = upload.get(seq);
+        for (int seq = 0; seq < items.size(); seq++) {
+            MissionItem item = items.get(seq);
             if (item.isPositional()) {
                 route.add(new Waypoint(seq, item.position(), utm.toUtm(item.position())));
             }
         }
-        this.mission = List.copyOf(route);
-        this.missionItems = upload.size();
+        mission = List.copyOf(route);
     }
 
     /** Runs a callback of the plug-in, then notes its answers to the experiment's questions. */
@@ -238,6 +266,7 @@ final class PluginDrone implements DroneContext {
             return;
         }
         failed = true;
+        endAwaited("the protocol failed");
         boolean testUnderWay = testStartNanos >= 0 && !ordersClosed;
         ordersClosed = true; // what it queued is not sent: the drone is the engine's now
         onFailure.accept(why);
@@ -401,6 +430,87 @@ final class PluginDrone implements DroneContext {
     }
 
     @Override
+    public Manoeuvre flyTo(GeoPoint target) {
+        DroneState s = drone.state();
+        double distanceM = s.hasPosition()
+                ? Geodesy.distance3dM(s.position().withAltM(s.relativeAltM()), target) : 0;
+        CompletionStage<OrderOutcome> accepted = moveTo(target);
+        return awaitArrival("fly to " + target, accepted, CompletableFuture.completedFuture(CommandResult.OK),
+                secondsToNanos(ARRIVAL_BASE_S + distanceM * FLY_S_PER_M), () -> {
+                    DroneState now = drone.state();
+                    return now.hasPosition()
+                            && Geodesy.distance3dM(now.position().withAltM(now.relativeAltM()), target)
+                            <= ARRIVED_WITHIN_M
+                            && now.groundSpeedMps() < SETTLED_MPS && Math.abs(now.velocityDownMps()) < SETTLED_MPS;
+                });
+    }
+
+    @Override
+    public Manoeuvre changeAltitude(double altitudeM) {
+        DroneState s = drone.state();
+        int current = Math.max(1, s.currentWaypoint());
+        List<MissionItem> edited = new ArrayList<>(upload);
+        int changed = 0;
+        for (int seq = current; seq < edited.size(); seq++) {
+            MissionItem item = edited.get(seq);
+            if (item.isPositional() && item.command() == MissionItem.CMD_NAV_WAYPOINT
+                    && item.frame() == MissionItem.FRAME_GLOBAL_RELATIVE_ALT) {
+                edited.set(seq, item.withAltM(altitudeM));
+                changed++;
+            }
+        }
+        if (changed == 0 || !edited.get(current).isPositional() || !Double.isFinite(altitudeM) || altitudeM <= 0) {
+            String why = !Double.isFinite(altitudeM) || altitudeM <= 0 ? "altitude " + altitudeM + " m"
+                    : "no waypoint left in the mission from item " + current;
+            CompletionStage<OrderOutcome> no = refusedNow(why);
+            return awaitArrival("altitude " + altitudeM + " m", no, CompletableFuture.completedFuture(
+                    CommandResult.DENIED), 0, () -> false);
+        }
+        GeoPoint towards = edited.get(current).position();
+        boolean inMission = s.mode() == CopterMode.AUTO;
+        CompletableFuture<CommandResult> back = new CompletableFuture<>();
+        CompletionStage<OrderOutcome> accepted = outcome(() -> drone.mission().upload(edited).thenCompose(r -> {
+            if (!r.ok()) {
+                back.complete(r);
+                return CompletableFuture.completedFuture(r);
+            }
+            uploaded(edited);
+            if (!inMission) {
+                back.complete(CommandResult.OK); // it flies at the altitude once it resumes
+                return CompletableFuture.completedFuture(r);
+            }
+            Action.Climb climb = drone.action().climbInMission(altitudeM, towards, missionSpeedMps,
+                    CLIMB_LIMIT_MPS, CLIMB_TOLERANCE_M);
+            climb.resumed().whenComplete((x, t) -> back.complete(t == null ? x : CommandResult.FAILED));
+            return climb.started();
+        }));
+        double climbM = Math.abs(altitudeM - s.relativeAltM());
+        return awaitArrival("altitude " + altitudeM + " m", accepted, back,
+                secondsToNanos(ARRIVAL_BASE_S + climbM * CLIMB_S_PER_M), () -> {
+                    DroneState now = drone.state();
+                    return now.mode() == CopterMode.AUTO && Math.abs(now.relativeAltM() - altitudeM)
+                            <= ARRIVED_WITHIN_M;
+                });
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setCurrentWaypoint(int seq) {
+        if (seq == 0 || mission.stream().noneMatch(w -> w.seq() == seq)) {
+            return refusedNow("no waypoint " + seq + " in the mission");
+        }
+        return outcome(() -> drone.action().setCurrentWaypoint(seq));
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setVelocity(double northMps, double eastMps, double upMps) {
+        if (!Double.isFinite(northMps) || !Double.isFinite(eastMps) || !Double.isFinite(upMps)) {
+            return refusedNow("velocity " + northMps + ", " + eastMps + ", " + upMps + " m/s");
+        }
+        return outcome(() -> drone.action().setMode(CopterMode.GUIDED).thenCompose(r -> r.ok()
+                ? drone.action().holdVelocity(northMps, eastMps, upMps) : CompletableFuture.completedFuture(r)));
+    }
+
+    @Override
     public CompletionStage<OrderOutcome> resumeMission() {
         // AUTO refused: the drone keeps hovering under control, and the experiment's stall check ends the run
         return outcome(drone.action()::resumeMission);
@@ -408,7 +518,12 @@ final class PluginDrone implements DroneContext {
 
     @Override
     public CompletionStage<OrderOutcome> setSpeed(double speedMps) {
-        return outcome(() -> drone.action().setSpeed(speedMps));
+        return outcome(() -> drone.action().setSpeed(speedMps).thenApply(r -> {
+            if (r.ok()) {
+                missionSpeedMps = speedMps;
+            }
+            return r;
+        }));
     }
 
     @Override
@@ -419,6 +534,106 @@ final class PluginDrone implements DroneContext {
     /** From now on every order is refused: the test is over (or stopped on a collision). */
     void closeOrders() {
         ordersClosed = true;
+        endAwaited("the test ended first");
+    }
+
+    /**
+     * A manoeuvre: its acceptance, then its arrival, which needs {@code leg} to succeed (the order's own end, for a
+     * climb the return to the mission) and then {@code there}, checked every 0.1 s of simulated time until
+     * {@code boundNanos}. The next order ends it.
+     */
+    private Manoeuvre awaitArrival(String what, CompletionStage<OrderOutcome> accepted,
+                                   CompletableFuture<CommandResult> leg, long boundNanos, BooleanSupplier there) {
+        Arrival a = new Arrival(what);
+        awaited = a;
+        long deadline = nowNanos() + boundNanos;
+        accepted.whenComplete((o, t) -> {
+            if (o == null || !o.done()) {
+                a.end(new OrderOutcome(OrderOutcome.Status.REFUSED, "the order was not accepted: " + o));
+            }
+        });
+        leg.whenComplete((r, t) -> {
+            if (r != CommandResult.OK) {
+                a.end(new OrderOutcome(OrderOutcome.Status.REFUSED, r == CommandResult.FAILED
+                        ? "another order came first" : String.valueOf(r)));
+                return;
+            }
+            a.poll = scheduler.every(ARRIVAL_POLL, () -> {
+                if (there.getAsBoolean()) {
+                    a.end(OrderOutcome.DONE);
+                } else if (nowNanos() >= deadline) {
+                    a.end(new OrderOutcome(OrderOutcome.Status.TIMED_OUT, "not there after "
+                            + Math.round(boundNanos / 1e9) + " s"));
+                }
+            });
+        });
+        return new Manoeuvre() {
+            @Override
+            public CompletionStage<OrderOutcome> accepted() {
+                return accepted;
+            }
+
+            @Override
+            public CompletionStage<OrderOutcome> arrived() {
+                return guarded(a.arrived);
+            }
+        };
+    }
+
+    private void endAwaited(String why) {
+        if (awaited != null) {
+            awaited.end(new OrderOutcome(OrderOutcome.Status.REFUSED, why));
+        }
+    }
+
+    /** An awaited arrival; ended once, told as a callback. */
+    private final class Arrival {
+        private final String what;
+        private final CompletableFuture<OrderOutcome> arrived = new CompletableFuture<>();
+        private ScheduledFuture<?> poll;
+        private boolean ended;
+
+        Arrival(String what) {
+            this.what = what;
+        }
+
+        void end(OrderOutcome o) {
+            if (ended) {
+                return;
+            }
+            ended = true;
+            if (poll != null) {
+                poll.cancel(false);
+            }
+            if (awaited == this) {
+                awaited = null;
+            }
+            if (!o.done()) {
+                log(what + ": not arrived, " + o);
+            }
+            call("arrival", () -> arrived.complete(o));
+        }
+    }
+
+    private static long secondsToNanos(double s) {
+        return Math.round(s * 1e9);
+    }
+
+    /** Refused without a word to the drone, told at once as a callback. */
+    private CompletionStage<OrderOutcome> refusedNow(String why) {
+        CompletableFuture<OrderOutcome> out = new CompletableFuture<>();
+        scheduler.execute(() -> call("order outcome", () -> out.complete(
+                new OrderOutcome(OrderOutcome.Status.REFUSED, why))));
+        return guarded(out);
+    }
+
+    /** What the plug-in chains on it runs inside the callback, but a future keeps a throw to itself. */
+    private <T> CompletionStage<T> guarded(CompletableFuture<T> f) {
+        return new GuardedStage<>(f, t -> {
+            if (!failed) {
+                fail("threw " + t + " in an order's outcome");
+            }
+        });
     }
 
     /**
@@ -427,6 +642,7 @@ final class PluginDrone implements DroneContext {
      */
     private CompletionStage<OrderOutcome> outcome(Supplier<CompletableFuture<CommandResult>> send) {
         ordered = true;
+        endAwaited("another order came first");
         CompletableFuture<OrderOutcome> out = new CompletableFuture<>();
         CompletableFuture<CommandResult> order = lastOrder.handle((r, t) -> null).thenCompose(x -> ordersClosed
                 ? CompletableFuture.completedFuture(CommandResult.DENIED) : send.get());
@@ -435,12 +651,7 @@ final class PluginDrone implements DroneContext {
             OrderOutcome o = outcome(r, t);
             call("order outcome", () -> out.complete(o));
         });
-        // what the plug-in chains on it runs inside that callback, but a future keeps a throw to itself
-        return new GuardedStage<>(out, t -> {
-            if (!failed) {
-                fail("threw " + t + " in an order's outcome");
-            }
-        });
+        return guarded(out);
     }
 
     static OrderOutcome outcome(CommandResult r, Throwable t) {
@@ -474,6 +685,9 @@ final class PluginDrone implements DroneContext {
     /** After the last callback: no more timers, nothing more on the air. */
     void close() {
         closed = true;
+        if (awaited != null && awaited.poll != null) {
+            awaited.poll.cancel(false);
+        }
         timers.forEach(f -> f.cancel(false));
         timers.clear();
         if (radio != null) {

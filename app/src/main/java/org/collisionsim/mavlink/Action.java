@@ -6,7 +6,10 @@ import io.dronefleet.mavlink.common.MissionCurrent;
 import io.dronefleet.mavlink.common.MissionSetCurrent;
 import io.dronefleet.mavlink.common.ParamSet;
 import io.dronefleet.mavlink.common.ParamValue;
+import io.dronefleet.mavlink.common.MavFrame;
 import io.dronefleet.mavlink.common.RcChannelsOverride;
+import io.dronefleet.mavlink.common.SetPositionTargetLocalNed;
+import io.dronefleet.mavlink.util.EnumValue;
 import java.util.ArrayDeque;
 import java.util.Queue;
 import java.util.concurrent.CompletableFuture;
@@ -14,11 +17,14 @@ import java.util.function.Consumer;
 import java.util.function.Function;
 import java.util.function.Supplier;
 import org.collisionsim.api.GeoPoint;
+import org.collisionsim.clock.SimClock;
+import org.collisionsim.geo.Geodesy;
 import org.collisionsim.mission.MissionItem;
 
 /**
  * One drone's orders (SPEC §5): parameters, modes, arming, take-off, speed, the current waypoint, the throttle
- * override, guided go-to, landing, and the composites made of them. Each order is queued and run by the drone's
+ * override, guided go-to and velocity, landing, and the composites made of them (a climb within the mission). Each
+ * order is queued and run by the drone's
  * {@link CommandTracker} one at a time, with its timeouts and re-sends; its future completes on the event loop.
  */
 public final class Action {
@@ -28,8 +34,15 @@ public final class Action {
     /** Above this, or climbing faster than that, the drone has left the ground (a take-off under way). */
     private static final double AIRBORNE_M = 0.1;
     private static final double CLIMBING_MPS = 0.2;
+    /** SET_POSITION_TARGET_LOCAL_NED type_mask: only vx, vy, vz are used (measured on 3.5.7, docs/orders-notes.md). */
+    private static final int VELOCITY_ONLY_MASK = 0x0DC7;
+    /** ArduCopter drops a velocity target after 3 s: a held one is repeated well within that. */
+    private static final long VELOCITY_PERIOD_NANOS = 1_000_000_000L;
+    /** A climb re-aims its velocity this often: its vertical part eases off near the altitude. */
+    private static final long CLIMB_PERIOD_NANOS = 250_000_000L;
 
     private final int id;
+    private final SimClock clock;
     private final MavControllerConfig config;
     private final DroneLink link;
     private final Telemetry telemetry;
@@ -42,10 +55,18 @@ public final class Action {
     private int landOrders;
     /** Set by the first LAND: no later order may take the drone out of it (a stop's LOITER queued behind). */
     private boolean landing;
+    /** Orders submitted so far: a held velocity or climb ends with the next order given after it. */
+    private long submitted;
+    /** The velocity repeated while held (north, east, up m/s), null when none is. */
+    private double[] heldVelocity;
+    private long lastVelocityNanos;
+    /** The climb under way within the mission, null when none is. */
+    private Climb climb;
 
-    Action(int id, MavControllerConfig config, DroneLink link, Telemetry telemetry, CommandTracker tracker,
-           Consumer<String> warnings) {
+    Action(int id, SimClock clock, MavControllerConfig config, DroneLink link, Telemetry telemetry,
+           CommandTracker tracker, Consumer<String> warnings) {
         this.id = id;
+        this.clock = clock;
         this.config = config;
         this.link = link;
         this.telemetry = telemetry;
@@ -130,6 +151,76 @@ public final class Action {
     }
 
     /**
+     * Velocity in GUIDED (the drone must be in it): SET_POSITION_TARGET_LOCAL_NED, velocity only, no answer; repeated
+     * every second of simulated time until the next order, since ArduCopter drops it after 3 s.
+     */
+    public CompletableFuture<CommandResult> holdVelocity(double northMps, double eastMps, double upMps) {
+        long mine = submitted + 1; // what submitted will be once this is queued
+        return submit(ReplyOrder.unanswered("velocity", l -> {
+            // only if no order was given after it, once it goes out
+            heldVelocity = submitted == mine ? new double[] {northMps, eastMps, upMps} : null;
+            lastVelocityNanos = clock.nanos();
+            return velocity(northMps, eastMps, upMps);
+        }));
+    }
+
+    /**
+     * Climb (or descend) to {@code altitudeM} within the mission (SPEC §5; docs/orders-notes.md: 3.5.7 flies a
+     * re-uploaded leg only from its start and refuses DO_CHANGE_ALTITUDE): GUIDED, then a velocity aimed at
+     * {@code towards} at {@code horizontalMps} with the vertical part at most {@code maxUpMps} (easing off within a
+     * few metres), re-aimed four times a second; once within {@code toleranceM} of the altitude, AUTO again, which
+     * flies on to the current item (the caller has uploaded it at the new altitude). The returned climb's
+     * {@code started} is GUIDED's answer; its {@code resumed} completes with AUTO's, or FAILED if another order came
+     * first.
+     */
+    public Climb climbInMission(double altitudeM, GeoPoint towards, double horizontalMps, double maxUpMps,
+                                double toleranceM) {
+        long mine = submitted + 1;
+        Climb c = new Climb(altitudeM, towards, horizontalMps, maxUpMps, toleranceM);
+        c.started = setMode(CopterMode.GUIDED).thenApply(r -> {
+            if (r.ok() && submitted == mine) {
+                climb = c;
+                c.aimedNanos = Long.MIN_VALUE / 2; // aimed at the next tick
+            } else {
+                c.resumed.complete(r.ok() ? CommandResult.FAILED : r);
+            }
+            return r;
+        });
+        return c;
+    }
+
+    /**
+     * A climb within the mission, as {@link #climbInMission} started it. {@code started}: GUIDED's answer;
+     * {@code resumed}: AUTO's at the altitude, or FAILED when another order ended the climb first.
+     */
+    public static final class Climb {
+        private final double altitudeM;
+        private final GeoPoint towards;
+        private final double horizontalMps;
+        private final double maxUpMps;
+        private final double toleranceM;
+        private CompletableFuture<CommandResult> started;
+        private final CompletableFuture<CommandResult> resumed = new CompletableFuture<>();
+        private long aimedNanos;
+
+        private Climb(double altitudeM, GeoPoint towards, double horizontalMps, double maxUpMps, double toleranceM) {
+            this.altitudeM = altitudeM;
+            this.towards = towards;
+            this.horizontalMps = horizontalMps;
+            this.maxUpMps = maxUpMps;
+            this.toleranceM = toleranceM;
+        }
+
+        public CompletableFuture<CommandResult> started() {
+            return started;
+        }
+
+        public CompletableFuture<CommandResult> resumed() {
+            return resumed;
+        }
+    }
+
+    /**
      * LAND, final: the orders queued before it are cancelled, every later order but LAND fails as DENIED, and
      * composites begun before it send none of their remaining steps, so that an order chain under way (take
      * control, then LOITER; a start sequence's AUTO) cannot undo it.
@@ -189,6 +280,13 @@ public final class Action {
     }
 
     <T> CompletableFuture<T> submit(Order<T> order) {
+        submitted++;
+        // a held velocity or a climb lasts until the next order
+        heldVelocity = null;
+        if (climb != null) {
+            climb.resumed.complete(CommandResult.FAILED);
+            climb = null;
+        }
         requested.add(order);
         return order.future;
     }
@@ -212,12 +310,50 @@ public final class Action {
         }
     }
 
-    /** The throttle override, repeated while it is on: ArduCopter drops one that is not. */
+    /** The throttle override and a held velocity, repeated while on (ArduCopter drops them); a climb re-aimed. */
     void tick(long nowNanos) {
         if (overrideActive && nowNanos - lastOverrideNanos >= OVERRIDE_PERIOD_NANOS) {
             lastOverrideNanos = nowNanos;
             link.send(rcOverride(RC_THROTTLE_MID));
         }
+        if (heldVelocity != null && nowNanos - lastVelocityNanos >= VELOCITY_PERIOD_NANOS) {
+            lastVelocityNanos = nowNanos;
+            link.send(velocity(heldVelocity[0], heldVelocity[1], heldVelocity[2]));
+        }
+        if (climb != null && nowNanos - climb.aimedNanos >= CLIMB_PERIOD_NANOS) {
+            climb.aimedNanos = nowNanos;
+            aim(climb);
+        }
+    }
+
+    /** The climb's next velocity, or, at the altitude, AUTO. */
+    private void aim(Climb c) {
+        DroneState s = telemetry.state();
+        double errorM = c.altitudeM - s.relativeAltM();
+        if (Math.abs(errorM) <= c.toleranceM) {
+            climb = null;
+            setMode(CopterMode.AUTO).whenComplete((r, t) -> c.resumed.complete(t == null ? r : CommandResult.FAILED));
+            return;
+        }
+        // one metre per second per metre left: the vertical speed eases off over the last metres, no overshoot
+        double upMps = Math.max(-c.maxUpMps, Math.min(c.maxUpMps, errorM));
+        double distanceM = Geodesy.horizontalDistanceM(s.position(), c.towards);
+        double bearing = Math.toRadians(Geodesy.bearingDeg(s.position(), c.towards));
+        // slowing down over the last two seconds before the waypoint rather than overflying it
+        double speedMps = Math.min(c.horizontalMps, distanceM / 2);
+        link.send(velocity(speedMps * Math.cos(bearing), speedMps * Math.sin(bearing), upMps));
+    }
+
+    private SetPositionTargetLocalNed velocity(double northMps, double eastMps, double upMps) {
+        return SetPositionTargetLocalNed.builder()
+                .targetSystem(link.targetSystem())
+                .targetComponent(link.targetComponent())
+                .coordinateFrame(MavFrame.MAV_FRAME_LOCAL_NED)
+                .typeMask(EnumValue.create(VELOCITY_ONLY_MASK))
+                .vx((float) northMps)
+                .vy((float) eastMps)
+                .vz((float) -upMps) // NED: down is positive
+                .build();
     }
 
     private static <T> void refuse(Order<T> o) {

@@ -68,7 +68,7 @@ public final class Drone {
         this.connection = new MavConnection(clock, config, transport, overSocket, READS);
         this.tracker = new CommandTracker(clock, config.commandTimeout(), config.retries());
         this.telemetry = new Telemetry(id, clock, warnings);
-        this.action = new Action(id, config, connection, telemetry, tracker, warnings);
+        this.action = new Action(id, clock, config, connection, telemetry, tracker, warnings);
         this.mission = new MissionTransfer(id, action, warnings);
     }
 

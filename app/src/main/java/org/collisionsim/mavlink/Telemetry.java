@@ -36,6 +36,10 @@ public final class Telemetry {
     private double vehicleClockRate = Double.NaN;
     private long vehicleBootMs = -1;
     private long positionReports;
+    /** The previous position report's altitude above home and vehicle time, for the vertical speed. */
+    private long altBootMs = -1;
+    private int altMm;
+    private double velocityDownMps;
 
     Telemetry(int id, SimClock clock, Consumer<String> warnings) {
         this.id = id;
@@ -110,7 +114,7 @@ public final class Telemetry {
             positionReports++;
             double heading = p.hdg() == 0xFFFF ? s.headingDeg() : p.hdg() / 100.0;
             next = new DroneState(new GeoPoint(p.lat() / 1e7, p.lon() / 1e7, p.alt() / 1000.0),
-                    p.relativeAlt() / 1000.0, p.vx() / 100.0, p.vy() / 100.0, p.vz() / 100.0, heading, s.mode(),
+                    p.relativeAlt() / 1000.0, p.vx() / 100.0, p.vy() / 100.0, velocityDown(p), heading, s.mode(),
                     s.armed(), s.gpsReady(), s.currentWaypoint(), s.lastReachedWaypoint(), clock.nanos());
         } else if (payload instanceof EkfStatusReport ekf) {
             int flags = ekf.flags().value();
@@ -139,6 +143,25 @@ public final class Telemetry {
             notify(l -> l.onState(published));
         }
         return cameOnline;
+    }
+
+    /**
+     * The vertical speed as the altitude's rate between position reports, on the vehicle's clock. vz is not read:
+     * 3.5.7 sends it positive up, against the MAVLink spec that newer firmware follows (docs/orders-notes.md), and
+     * nothing in the messages says which a vehicle does.
+     */
+    private double velocityDown(GlobalPositionInt p) {
+        long bootMs = p.timeBootMs();
+        if (altBootMs >= 0 && bootMs > altBootMs) {
+            velocityDownMps = -(p.relativeAlt() - altMm) / (double) (bootMs - altBootMs);
+        } else if (bootMs < altBootMs) {
+            velocityDownMps = 0; // the vehicle restarted: no rate across that
+        }
+        if (bootMs != altBootMs) {
+            altBootMs = bootMs;
+            altMm = p.relativeAlt();
+        }
+        return velocityDownMps;
     }
 
     private void notify(Consumer<DroneListener> call) {

@@ -13,6 +13,7 @@ import java.util.concurrent.CompletionStage;
 import java.util.random.RandomGenerator;
 import org.collisionsim.api.DroneContext;
 import org.collisionsim.api.GeoPoint;
+import org.collisionsim.api.Manoeuvre;
 import org.collisionsim.api.OrderOutcome;
 import org.collisionsim.api.OwnState;
 import org.collisionsim.api.Radio;
@@ -24,7 +25,8 @@ import org.collisionsim.api.Waypoint;
  * One drone's context in a unit test, on a {@link ManualClock}: the test sets its state and mission, the protocol's
  * timers run as the clock advances, its orders are recorded and answered (by default {@code DONE}, at the clock's
  * next step, never inline, as the engine answers them), its log lines kept. It does not fly: a test moves it with
- * {@link #setState} or {@link #placeAt}.
+ * {@link #setState} or {@link #placeAt}, and says when a manoeuvre ({@link #flyTo}, {@link #changeAltitude}) has
+ * arrived with {@link #arrive}; the next order ends an awaited one REFUSED, as the engine does.
  *
  * <p>Its {@link #toUtm} is a local flat projection around {@code origin} (metres east and north, zone 0), close to
  * UTM over a few kilometres and free of any projection library.
@@ -33,9 +35,23 @@ public final class FakeDrone implements DroneContext {
 
     private static final double EARTH_RADIUS_M = 6_371_008.8;
 
-    /** An order the protocol gave, as recorded: {@code target} and {@code speedMps} where the order has them. */
-    public record Order(Kind kind, GeoPoint target, double speedMps, long atNanos) {
-        public enum Kind { STOP, MOVE_TO, RESUME_MISSION, SET_SPEED, LAND }
+    /**
+     * An order the protocol gave, as recorded, with what it had: {@code target} (MOVE_TO, FLY_TO), {@code value}
+     * (SET_SPEED: m/s; CHANGE_ALTITUDE: m; SET_CURRENT_WAYPOINT: the seq), {@code velocity} (SET_VELOCITY); null or
+     * NaN where it had none.
+     */
+    public record Order(Kind kind, GeoPoint target, double value, Velocity velocity, long atNanos) {
+        public enum Kind { STOP, MOVE_TO, FLY_TO, CHANGE_ALTITUDE, SET_CURRENT_WAYPOINT, SET_VELOCITY, RESUME_MISSION,
+            SET_SPEED, LAND }
+
+        /** The speed of a SET_SPEED order. */
+        public double speedMps() {
+            return kind == Kind.SET_SPEED ? value : Double.NaN;
+        }
+    }
+
+    /** A velocity order's velocity, m/s. */
+    public record Velocity(double northMps, double eastMps, double upMps) {
     }
 
     private final int id;
@@ -49,6 +65,7 @@ public final class FakeDrone implements DroneContext {
     private int missionItems;
     private long testStartNanos = -1;
     private OrderOutcome answer = OrderOutcome.DONE;
+    private CompletableFuture<OrderOutcome> awaited;
     private int droneCount = 1;
     private double plannedSpeedMps = 10;
     private RandomGenerator random;
@@ -162,7 +179,7 @@ public final class FakeDrone implements DroneContext {
     }
 
     /** The mission item it flies to now (as the flight controller reports it). */
-    public void setCurrentWaypoint(int seq) {
+    public void reportCurrentWaypoint(int seq) {
         OwnState o = state;
         state = new OwnState(o.positionNanos(), o.position(), o.utm(), o.groundSpeedMps(), o.climbMps(),
                 o.headingDeg(), o.mode(), o.armed(), seq);
@@ -205,27 +222,83 @@ public final class FakeDrone implements DroneContext {
 
     @Override
     public CompletionStage<OrderOutcome> stop() {
-        return order(Order.Kind.STOP, null, Double.NaN);
+        return order(Order.Kind.STOP, null, Double.NaN, null);
     }
 
     @Override
     public CompletionStage<OrderOutcome> moveTo(GeoPoint target) {
-        return order(Order.Kind.MOVE_TO, target, Double.NaN);
+        return order(Order.Kind.MOVE_TO, target, Double.NaN, null);
+    }
+
+    @Override
+    public Manoeuvre flyTo(GeoPoint target) {
+        return manoeuvre(order(Order.Kind.FLY_TO, target, Double.NaN, null));
+    }
+
+    @Override
+    public Manoeuvre changeAltitude(double altitudeM) {
+        return manoeuvre(order(Order.Kind.CHANGE_ALTITUDE, null, altitudeM, null));
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setCurrentWaypoint(int seq) {
+        return order(Order.Kind.SET_CURRENT_WAYPOINT, null, seq, null);
+    }
+
+    @Override
+    public CompletionStage<OrderOutcome> setVelocity(double northMps, double eastMps, double upMps) {
+        return order(Order.Kind.SET_VELOCITY, null, Double.NaN, new Velocity(northMps, eastMps, upMps));
     }
 
     @Override
     public CompletionStage<OrderOutcome> resumeMission() {
-        return order(Order.Kind.RESUME_MISSION, null, Double.NaN);
+        return order(Order.Kind.RESUME_MISSION, null, Double.NaN, null);
     }
 
     @Override
     public CompletionStage<OrderOutcome> setSpeed(double speedMps) {
-        return order(Order.Kind.SET_SPEED, null, speedMps);
+        return order(Order.Kind.SET_SPEED, null, speedMps, null);
     }
 
     @Override
     public CompletionStage<OrderOutcome> land() {
-        return order(Order.Kind.LAND, null, Double.NaN);
+        return order(Order.Kind.LAND, null, Double.NaN, null);
+    }
+
+    /**
+     * The awaited manoeuvre (the last {@link #flyTo} or {@link #changeAltitude}, if no order came since) ends with
+     * {@code outcome} at the clock's next step; false when none is awaited.
+     */
+    public boolean arrive(OrderOutcome outcome) {
+        CompletableFuture<OrderOutcome> a = awaited;
+        if (a == null) {
+            return false;
+        }
+        awaited = null;
+        clock.after(Duration.ZERO, () -> a.complete(outcome));
+        return true;
+    }
+
+    private Manoeuvre manoeuvre(CompletionStage<OrderOutcome> accepted) {
+        CompletableFuture<OrderOutcome> arrived = new CompletableFuture<>();
+        awaited = arrived;
+        accepted.thenAccept(o -> {
+            if (!o.done() && awaited == arrived) {
+                awaited = null;
+                arrived.complete(new OrderOutcome(OrderOutcome.Status.REFUSED, "the order was not accepted: " + o));
+            }
+        });
+        return new Manoeuvre() {
+            @Override
+            public CompletionStage<OrderOutcome> accepted() {
+                return accepted;
+            }
+
+            @Override
+            public CompletionStage<OrderOutcome> arrived() {
+                return arrived;
+            }
+        };
     }
 
     /** How the following orders end (by default {@link OrderOutcome#DONE}). */
@@ -238,8 +311,14 @@ public final class FakeDrone implements DroneContext {
         return List.copyOf(orders);
     }
 
-    private CompletionStage<OrderOutcome> order(Order.Kind kind, GeoPoint target, double speedMps) {
-        orders.add(new Order(kind, target, speedMps, clock.nowNanos()));
+    private CompletionStage<OrderOutcome> order(Order.Kind kind, GeoPoint target, double value, Velocity velocity) {
+        CompletableFuture<OrderOutcome> superseded = awaited;
+        if (superseded != null) {
+            awaited = null;
+            clock.after(Duration.ZERO, () -> superseded.complete(
+                    new OrderOutcome(OrderOutcome.Status.REFUSED, "another order came first")));
+        }
+        orders.add(new Order(kind, target, value, velocity, clock.nowNanos()));
         CompletableFuture<OrderOutcome> outcome = new CompletableFuture<>();
         OrderOutcome now = answer;
         clock.after(Duration.ZERO, () -> outcome.complete(now));

@@ -52,7 +52,7 @@ class ThesisOnTheTestKitTest {
     /** The drone {@code northM} north of HOME at 20 m, in its mission towards waypoint 2 at 10 m/s. */
     private static void fly(FakeDrone d, double northM, double headingDeg) {
         d.placeAt(at(0, northM, 20), 10, headingDeg, "AUTO");
-        d.setCurrentWaypoint(2);
+        d.reportCurrentWaypoint(2);
     }
 
     private static GeoPoint at(double eastM, double northM, double altM) {
