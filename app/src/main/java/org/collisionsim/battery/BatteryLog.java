@@ -31,9 +31,9 @@ public final class BatteryLog {
         String flights = result.drones().stream()
                 .map(d -> String.format(Locale.ROOT, "%d:%.1f s%s", d.id(), d.flightTimeS(), landing(d)))
                 .collect(Collectors.joining(" "));
-        append(String.format(Locale.ROOT, "%s %s: %s in %.1f s wall; flight %s; min sep %.1f m; %d collisions%s",
+        append(String.format(Locale.ROOT, "%s %s: %s in %.1f s wall; flight %s; min sep %s; %d collisions%s",
                 Instant.now().truncatedTo(ChronoUnit.SECONDS), r.label(), result.outcome(), wallS, flights,
-                result.minSeparationM(), result.collisions().size(),
+                result.separations().brief(), result.collisions().size(),
                 (result.abortReason() == null ? "" : "; " + result.abortReason())
                         + (result.protocolFailedDrones().isEmpty() ? ""
                                 : "; protocol failed on " + SummaryText.failedDrones(result))));

@@ -40,6 +40,7 @@ import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.ProtocolStates;
 import org.collisionsim.report.ReportPaths;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.report.Separations;
 import org.collisionsim.vehicle.Vehicle;
 import org.collisionsim.vehicle.VehicleBackend;
 
@@ -234,7 +235,9 @@ public final class Experiment {
                     r.landed(), avoidance.view(r.id, now)));
         }
         listener.snapshot(new FleetSnapshot(now / 1e9, testStartNanos < 0 ? Double.NaN : testTimeS(now), phase,
-                drones, collisions, metres(collisionCheck.minimumSeparation()),
+                drones, collisions, new Separations(metres(collisionCheck.minimumSeparation()),
+                        metres(collisionCheck.minimumHorizontalSeparation()),
+                        metres(collisionCheck.minimumVerticalSeparation())),
                 loop.isPaced() ? loop.pacing() : null));
     }
 

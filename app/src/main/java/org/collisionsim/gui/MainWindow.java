@@ -259,7 +259,7 @@ final class MainWindow extends JFrame implements SwingRelay.Sink {
         status.setText(String.format(Locale.ROOT, "%s · simulated %.1f s · test %s · min separation %s%s",
                 s.phase().label(), s.simS(), Double.isNaN(s.testTimeS()) ? "—"
                         : String.format(Locale.ROOT, "%.1f s", s.testTimeS()),
-                Double.isNaN(s.minSeparationM()) ? "—" : String.format(Locale.ROOT, "%.1f m", s.minSeparationM()),
+                Double.isNaN(s.separations().minM()) ? "—" : s.separations().brief(),
                 s.pacing() == null ? "" : String.format(Locale.ROOT, " · speed-up %.0f× asked, %.1f× achieved",
                         s.pacing().requestedSpeedup(), s.pacing().achievedSpeedup())));
         if (!collisionShown && !s.collisions().isEmpty()) {

@@ -31,6 +31,7 @@ import org.collisionsim.report.DroneResult;
 import org.collisionsim.report.ProtocolStates;
 import org.collisionsim.report.ResultsReader;
 import org.collisionsim.report.RunResult;
+import org.collisionsim.report.Separations;
 import org.collisionsim.report.TrackSample;
 
 /**
@@ -259,7 +260,7 @@ final class ReplayWindow extends JFrame {
         }
         double testS = t - testStartS;
         return new FleetSnapshot(t, testS >= 0 ? testS : Double.NaN, Phase.TEST_IN_PROGRESS, drones, collisions,
-                Double.NaN, null);
+                Separations.NONE, null);
     }
 
     /** How many samples of {@code track} are at or before {@code t}. */

@@ -191,7 +191,7 @@ final class ResultsDialog extends JDialog {
                     c.timeS()));
         }
         if (!Double.isNaN(r.minSeparationM())) {
-            s.append(String.format(Locale.ROOT, "; minimum separation %.1f m", r.minSeparationM()));
+            s.append("; minimum separation ").append(r.separations().brief());
         }
         // receptions, not datagrams, add up (as in summary.txt)
         s.append(String.format(Locale.ROOT, "<br>beacons %d sent; receptions %d delivered, %d lost",

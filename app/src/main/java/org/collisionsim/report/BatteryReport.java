@@ -129,9 +129,9 @@ public final class BatteryReport {
         }
     }
 
-    private static final String THESIS_ROW = "%-22s %5s  %7s %8s %9s %9s %7s  %8s %8s  %s%n";
+    private static final String THESIS_ROW = "%-22s %5s  %7s %8s %9s %9s %7s  %8s %8s %8s %8s  %s%n";
     private static final String DELTA_ROW = "%-22s %5s %5s  %8s %7s %8s %8s  %-19s %6s  %s%n";
-    private static final String RATE_ROW = "%-22s %5s  %-28s %-28s %-18s %-14s %s%n";
+    private static final String RATE_ROW = "%-22s %5s  %-28s %-28s %-18s %-8s %-8s %-14s %s%n";
 
     /** The tables of battery.txt: one seed, the thesis table; more, the Δt table and the rates table. */
     public static List<Table> tables(List<ScenarioRuns> scenarios, int runsPerScenario) {
@@ -173,12 +173,15 @@ public final class BatteryReport {
         List<List<String>> rows = new ArrayList<>();
         for (BatteryStatistics.Scenario s : stats) {
             rows.add(List.of(s.name(), Integer.toString(s.seeds()), rate(s.collisionsWith()),
-                    rate(s.collisionsWithout()), metres(s.minSeparationWithM()) + " ("
+                    rate(s.collisionsWithout()), Separations.metres(s.separationsWith().minM()) + " ("
                             + seed(s.collisionsWith().worstSeed()) + ")",
+                    Separations.metres(s.separationsWith().horizontalM()),
+                    Separations.metres(s.separationsWith().verticalM()),
                     count(s.aborted()), count(s.protocolFailures())));
         }
         return new Table("Collisions, aborted runs and protocol failures per scenario", List.of("scenario", "seeds",
-                "collisions w/ (95% CI)", "collisions w/o (95% CI)", "min sep w/ (seed)", "aborted (seed)",
+                "collisions w/ (95% CI)", "collisions w/o (95% CI)", "min sep w/ (seed)", "h sep w/", "v sep w/",
+                "aborted (seed)",
                 "protocol failed (seed)"), rows);
     }
 
@@ -227,12 +230,15 @@ public final class BatteryReport {
                         .mapToDouble(DroneResult::flightTimeS).findFirst().orElse(Double.NaN);
                 rows.add(List.of(e.name(), Integer.toString(d.id()), mmss(normal), mmss(avoiding),
                         mmss(d.flightTimeS()), mmss(without), signed(delta.getOrDefault(d.id(), Double.NaN)),
-                        metres(e.withAvoidance().minSeparationM()), metres(e.withoutAvoidance().minSeparationM()),
+                        Separations.metres(e.withAvoidance().minSeparationM()),
+                        Separations.metres(e.withAvoidance().minHorizontalSeparationM()),
+                        Separations.metres(e.withAvoidance().minVerticalSeparationM()),
+                        Separations.metres(e.withoutAvoidance().minSeparationM()),
                         outcomes(e) + (d.counters().isEmpty() ? "" : " [" + SummaryText.counters(d) + "]")));
             }
         }
         return new Table("With and without avoidance", List.of("scenario", "drone", "normal", "avoiding",
-                "total w/", "total w/o", "delta", "min sep", "w/o sep", "outcome"), rows);
+                "total w/", "total w/o", "delta", "min sep", "h sep", "v sep", "w/o sep", "outcome"), rows);
     }
 
     private static String outcomes(Entry e) {
@@ -259,9 +265,5 @@ public final class BatteryReport {
             return "n/a";
         }
         return (s < 0 ? "-" : "+") + mmss(Math.abs(s));
-    }
-
-    private static String metres(double m) {
-        return Double.isNaN(m) ? "n/a" : String.format(Locale.ROOT, "%.1f m", m);
     }
 }

@@ -54,11 +54,11 @@ public final class BatteryStatistics {
      * @param collisionsWith    runs with avoidance that collided; worst seed: the smallest separation
      * @param collisionsWithout runs without avoidance that collided; worst seed: the smallest separation
      * @param aborted           runs (either kind) that were aborted; worst seed: the first one
-     * @param minSeparationWithM smallest separation with avoidance over the seeds
+     * @param separationsWith   smallest separations with avoidance over the seeds, each way
      * @param protocolFailures  runs with avoidance whose protocol failed on a drone; worst seed: the first one
      */
     public record Scenario(String name, int seeds, List<Delta> drones, Rate collisionsWith, Rate collisionsWithout,
-                           Rate aborted, double minSeparationWithM, Rate protocolFailures) {
+                           Rate aborted, Separations separationsWith, Rate protocolFailures) {
     }
 
     private BatteryStatistics() {
@@ -78,8 +78,8 @@ public final class BatteryStatistics {
         List<RunResult> aborted = all.stream().filter(r -> r.outcome().equals("aborted")).toList();
         List<RunResult> failed = with.stream().filter(r -> !r.protocolFailedDrones().isEmpty()).toList();
         return new Scenario(name, pairs.size(), drones, collisions(with), collisions(without), firstOf(aborted, all),
-                with.stream().mapToDouble(RunResult::minSeparationM).filter(d -> !Double.isNaN(d)).min()
-                        .orElse(Double.NaN), firstOf(failed, with));
+                with.stream().map(RunResult::separations).reduce(Separations.NONE, Separations::least),
+                firstOf(failed, with));
     }
 
     /** How many of {@code runs} are among {@code events}; worst seed: the first of them. */

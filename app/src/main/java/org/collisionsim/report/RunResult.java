@@ -41,4 +41,8 @@ public record RunResult(String scenario, String backend, String protocol, double
     public List<Integer> protocolFailedDrones() {
         return drones.stream().filter(d -> !d.protocolFailure().isEmpty()).map(DroneResult::id).toList();
     }
+
+    public Separations separations() {
+        return new Separations(minSeparationM, minHorizontalSeparationM, minVerticalSeparationM);
+    }
 }

@@ -25,11 +25,11 @@ public final class SummaryText {
             sb.append(line("protocol failed on", failedDrones(r) + " (the drone flew on without it)"));
         }
         sb.append(line("test duration", minSec(r.testDurationS())));
-        sb.append(line("minimum separation", metres(r.minSeparationM())));
+        sb.append(line("minimum separation", Separations.metres(r.minSeparationM())));
         // how close the collision volumes came, each way (n/a: no such pair, or results older than these figures)
-        sb.append(line("  horizontal", metres(r.minHorizontalSeparationM())
+        sb.append(line("  horizontal", Separations.metres(r.minHorizontalSeparationM())
                 + " (of drones closer than collision.altitudeM vertically)"));
-        sb.append(line("  vertical", metres(r.minVerticalSeparationM())
+        sb.append(line("  vertical", Separations.metres(r.minVerticalSeparationM())
                 + " (of drones closer than collision.distanceM horizontally)"));
         if (r.pacing() != null) {
             sb.append(line("pacing", r.pacing().describe()));
@@ -112,10 +112,6 @@ public final class SummaryText {
         StringBuilder sb = new StringBuilder();
         d.counters().forEach((k, v) -> sb.append(sb.length() == 0 ? "" : ", ").append(k).append('=').append(v));
         return sb.toString();
-    }
-
-    private static String metres(double m) {
-        return Double.isNaN(m) ? "n/a" : String.format(Locale.ROOT, "%.1f m", m);
     }
 
     private static String line(String key, String value) {

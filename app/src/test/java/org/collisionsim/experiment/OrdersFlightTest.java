@@ -37,6 +37,7 @@ class OrdersFlightTest {
     static void assertMeasured(RunResult r, Object log) {
         assertThat(r.outcome()).as("%s", log).isEqualTo("completed");
         Map<String, Double> m = r.drones().get(0).measures();
+        System.out.println("orders probe on " + r.backend() + ": " + m); // the figures docs/protocols.md quotes
         assertThat(m).as("%s", log).doesNotContainKey("failedStep").containsKey("currentInMission");
         // changeAltitude: within the mission, at the same item, held
         assertThat(m.get("altitudeItemBefore")).isEqualTo(2.0);

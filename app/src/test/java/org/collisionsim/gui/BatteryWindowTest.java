@@ -70,7 +70,7 @@ class BatteryWindowTest {
             String[][] table = w.table("battery.table.0").contents();
             assertThat(table).hasNumberOfRows(2);
             assertThat(table[0][0]).isEqualTo("2-head-on");
-            assertThat(table[0][9]).startsWith("completed, collision w/o");
+            assertThat(table[0][11]).startsWith("completed, collision w/o");
             assertThat(w.button("battery.cancel").target().isEnabled()).isFalse();
 
             Path saved = Files.createDirectories(temp.resolve("saved"));
@@ -83,8 +83,8 @@ class BatteryWindowTest {
             // the battery folder `battery` writes, and the table is battery.txt's
             String txt = Files.readString(saved.resolve("battery.txt"));
             List<String> lines = txt.lines().map(l -> l.strip().replaceAll(" +", " ")).toList();
-            assertThat(lines.get(0)).isEqualTo("scenario drone normal avoiding total w/ total w/o delta min sep "
-                    + "w/o sep outcome");
+            assertThat(lines.get(0)).isEqualTo("scenario drone normal avoiding total w/ total w/o delta min sep h sep "
+                    + "v sep w/o sep outcome");
             for (String[] row : table) {
                 assertThat(lines).contains(String.join(" ", row));
             }

@@ -33,7 +33,7 @@ class BatteryReportTest {
     private static BatteryReport.Entry headOnWithCollisionWithout() {
         RunResult with = Results.run("on", "completed", null, List.of(
                 Results.drone(1, 170, Results.states(150, 20), List.of()),
-                Results.drone(2, 175, Results.states(175), List.of())), List.of(), 8.3);
+                Results.drone(2, 175, Results.states(175), List.of())), List.of(), 8.3, 8.3, Double.NaN);
         RunResult without = Results.run("off", "completed", null, List.of(
                 Results.drone(1, 175, Results.states(175), List.of()),
                 Results.drone(2, 175, Results.states(175), List.of())),
@@ -55,13 +55,13 @@ class BatteryReportTest {
 
         assertThat(lines).hasSize(5);
         assertThat(words(lines.get(0))).containsExactly("scenario", "drone", "normal", "avoiding", "total", "w/",
-                "total", "w/o", "delta", "min", "sep", "w/o", "sep", "outcome");
+                "total", "w/o", "delta", "min", "sep", "h", "sep", "v", "sep", "w/o", "sep", "outcome");
         assertThat(words(lines.get(1))).containsExactly("1-perpendicular", "1", "2:59", "0:29", "3:28", "2:48",
-                "+0:40", "12.3", "m", "26.8", "m", "completed,", "no", "collision", "w/o");
+                "+0:40", "12.3", "m", "n/a", "n/a", "26.8", "m", "completed,", "no", "collision", "w/o");
         assertThat(words(lines.get(2))).containsExactly("1-perpendicular", "2", "2:26", "0:24", "2:50", "2:32",
-                "+0:18", "12.3", "m", "26.8", "m", "completed,", "no", "collision", "w/o");
+                "+0:18", "12.3", "m", "n/a", "n/a", "26.8", "m", "completed,", "no", "collision", "w/o");
         assertThat(words(lines.get(3))).containsExactly("2-head-on", "1", "2:30", "0:20", "2:50", "2:55", "-0:05",
-                "8.3", "m", "0.3", "m", "completed,", "collision", "w/o");
+                "8.3", "m", "8.3", "m", "n/a", "0.3", "m", "completed,", "collision", "w/o");
         assertThat(words(lines.get(4)).subList(0, 7)).containsExactly("2-head-on", "2", "2:55", "0:00", "2:55",
                 "2:55", "+0:00");
     }

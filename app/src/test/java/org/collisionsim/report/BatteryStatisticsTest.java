@@ -69,7 +69,7 @@ class BatteryStatisticsTest {
         assertThat(s.aborted().events()).isEqualTo(1);
         assertThat(s.aborted().runs()).isEqualTo(10);
         assertThat(s.aborted().worstSeed()).isEqualTo(3);
-        assertThat(s.minSeparationWithM()).isEqualTo(9);
+        assertThat(s.separationsWith().minM()).isEqualTo(9);
         BatteryStatistics.Delta drone2 = s.drones().get(1);
         assertThat(drone2.emergencyLandings()).isEqualTo(1);
         assertThat(drone2.emergencySeed()).isEqualTo(2);
