@@ -1,5 +1,8 @@
 package org.collisionsim.experiment;
 
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
 import java.time.Duration;
 import java.util.LinkedHashMap;
 import java.util.Map;
@@ -13,6 +16,7 @@ import org.collisionsim.api.OrderOutcome;
 import org.collisionsim.api.OwnState;
 import org.collisionsim.api.Timer;
 import org.collisionsim.api.Waypoint;
+import org.collisionsim.report.RunResult;
 
 /**
  * A protocol that tries the 3-D and precise orders on drone 1 while it cruises its first long leg (the thesis'
@@ -29,7 +33,7 @@ import org.collisionsim.api.Waypoint;
  * setCurrentWaypoint(2) in the mission: does it turn on at once.</li>
  * </ol>
  */
-final class OrdersProbe implements DroneProtocol {
+public final class OrdersProbe implements DroneProtocol {
 
     static final String NAME = "orders-probe";
     private static final Duration TICK = Duration.ofMillis(500);
@@ -39,7 +43,7 @@ final class OrdersProbe implements DroneProtocol {
     private Timer ticker;
     private boolean started;
 
-    static ConfiguredProtocol configured() {
+    public static ConfiguredProtocol configured() {
         return new ConfiguredProtocol(NAME, Map.of(), false, OrdersProbe::new);
     }
 
@@ -174,5 +178,32 @@ final class OrdersProbe implements DroneProtocol {
     @Override
     public DroneStats stats(long untilNanos) {
         return new DroneStats(Map.of(), Map.of(), measures);
+    }
+
+    /** What the probe must have measured on drone 1, on any vehicle. */
+    public static void assertMeasured(RunResult r, Object log) {
+        assertThat(r.outcome()).as("%s", log).isEqualTo("completed");
+        Map<String, Double> m = r.drones().get(0).measures();
+        System.out.println("orders probe on " + r.backend() + ": " + m); // the figures docs/protocols.md quotes
+        assertThat(m).as("%s", log).doesNotContainKey("failedStep").containsKey("currentInMission");
+        // changeAltitude: within the mission, at the same item, held
+        assertThat(m.get("altitudeItemBefore")).isEqualTo(2.0);
+        assertThat(m.get("altitudeItemAfter")).isEqualTo(2.0);
+        assertThat(m.get("altitudeModeAuto")).isEqualTo(1.0);
+        assertThat(m.get("altitudeS")).as("10 m at up to 2.5 m/s").isBetween(3.0, 12.0);
+        assertThat(m.get("altitudeHeldErrM")).as("held within 1 m").isLessThanOrEqualTo(1.0);
+        // setVelocity, held past ArduCopter's 3 s timeout
+        assertThat(m.get("velocityNorthMps")).isCloseTo(4.0, within(0.4));
+        assertThat(m.get("velocityEastMps")).isCloseTo(0.0, within(0.4));
+        assertThat(m.get("velocityUpMps")).isCloseTo(1.0, within(0.2));
+        assertThat(m.get("velocityClimbMps")).as("the climb the drone reports, positive up").isCloseTo(1.0, within(0.3));
+        assertThat(m.get("velocityModeGuided")).isEqualTo(1.0);
+        // flyTo: arrived means there and settled
+        assertThat(m.get("flyToS")).isBetween(5.0, 40.0);
+        assertThat(m.get("flyToDistanceM")).isLessThanOrEqualTo(1.0);
+        // setCurrentWaypoint out of the mission, then in it
+        assertThat(m.get("currentOutOfMission")).isEqualTo(1.0);
+        assertThat(m.get("backTowardsItem1M")).as("flew back towards item 1").isGreaterThan(5.0);
+        assertThat(m.get("currentInMission")).isEqualTo(2.0);
     }
 }

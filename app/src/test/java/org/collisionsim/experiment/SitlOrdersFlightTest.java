@@ -29,6 +29,6 @@ class SitlOrdersFlightTest {
                 Path.of("config"), out, OrdersProbe.configured(), MediumConfig.defaults(),
                 LinkModels.parse("unrestricted"), Experiment.CollisionPolicy.RECORD);
         RunResult r = new Runner().run(spec, log);
-        OrdersFlightTest.assertMeasured(r, log);
+        OrdersProbe.assertMeasured(r, log);
     }
 }

@@ -6,11 +6,13 @@ import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import org.collisionsim.api.Protocol;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.experiment.Experiment;
 import org.collisionsim.experiment.ExperimentConfig;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.experiment.ExperimentListener;
+import org.collisionsim.experiment.OrdersProbe;
 import org.collisionsim.experiment.RunSpec;
 import org.collisionsim.experiment.Runner;
 import org.collisionsim.experiment.VehicleOptions;
@@ -42,15 +44,8 @@ class VagrantSitlFlightTest {
             vm.behaviour = FakeVm.Behaviour.SITL;
             vm.folder(1, "shutoff");
             vm.folder(2, "shutoff");
-            VagrantOptions vms = new VagrantOptions(vm.fleet(), vm.vagrant.toString(), VmCommand.DEFAULT_TEMPLATE,
-                    tmp.resolve("known_hosts"), VagrantTimeouts.defaults().withUp(Duration.ofSeconds(30)));
-            RunSpec spec = new RunSpec(new ScenarioLoader().load(Path.of("missions/thesis/1-perpendicular"), 5, null),
-                    VagrantBackend.NAME, ExperimentConfig.defaults(2, 3, 5, 1), null, Path.of("config"),
-                    tmp.resolve("out"), ProtocolCatalog.builtIn().find("none").configure(null), MediumConfig.defaults(), LinkModels.parse("unrestricted"),
-                    Experiment.CollisionPolicy.RECORD)
-                    .withVehicles(new VehicleOptions(new InetSocketAddress("127.0.0.1", 0), vms, null));
-
-            RunResult result = new Runner().run(spec, ExperimentListener.SILENT);
+            RunResult result = new Runner().run(spec(vm, ProtocolCatalog.builtIn().find("none").configure(null)),
+                    ExperimentListener.SILENT);
 
             assertThat(result.outcome()).as("abort reason: %s", result.abortReason()).isEqualTo("completed");
             for (DroneResult d : result.drones()) {
@@ -60,5 +55,45 @@ class VagrantSitlFlightTest {
             assertThat(Files.readString(tmp.resolve("out/vm-2.log"))).contains("system id 2")
                     .contains("online system 2");
         }
+    }
+
+    /** The 3-D and precise orders through the same path (MAVProxy between): the probe and bounds of SITL's test. */
+    @Test
+    void theOrdersProbeFliesThroughTheVmPathAsOnSitl() throws Exception {
+        RealSitl.binaryOrSkip();
+        RealSitl.mavproxyOrSkip();
+        try (FakeVm vm = new FakeVm(tmp)) {
+            vm.behaviour = FakeVm.Behaviour.SITL;
+            vm.folder(1, "shutoff");
+            vm.folder(2, "shutoff");
+            StringBuilder log = new StringBuilder();
+            RunResult result = new Runner().run(spec(vm, OrdersProbe.configured()), new ExperimentListener() {
+                @Override
+                public void phase(org.collisionsim.experiment.Phase phase, double simS) {
+                    event("phase: " + phase, simS);
+                }
+
+                @Override
+                public void waypointReached(int droneId, int seq, double simS) {
+                    event("drone " + droneId + " reached " + seq, simS);
+                }
+
+                @Override
+                public void event(String text, double simS) {
+                    log.append(simS).append(' ').append(text).append('\n');
+                }
+            });
+            OrdersProbe.assertMeasured(result, log);
+        }
+    }
+
+    private RunSpec spec(FakeVm vm, Protocol protocol) throws Exception {
+        VagrantOptions vms = new VagrantOptions(vm.fleet(), vm.vagrant.toString(), VmCommand.DEFAULT_TEMPLATE,
+                tmp.resolve("known_hosts"), VagrantTimeouts.defaults().withUp(Duration.ofSeconds(30)));
+        return new RunSpec(new ScenarioLoader().load(Path.of("missions/thesis/1-perpendicular"), 5, null),
+                VagrantBackend.NAME, ExperimentConfig.defaults(2, 3, 5, 1), null, Path.of("config"),
+                tmp.resolve("out"), protocol, MediumConfig.defaults(), LinkModels.parse("unrestricted"),
+                Experiment.CollisionPolicy.RECORD)
+                .withVehicles(new VehicleOptions(new InetSocketAddress("127.0.0.1", 0), vms, null));
     }
 }
