@@ -4,12 +4,16 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.battery.BatteryPlan;
 import org.collisionsim.clock.ClockMode;
 import org.collisionsim.experiment.VehicleOptions;
 import org.collisionsim.api.InputException;
+import org.collisionsim.mission.ScenarioLoader;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /** The options of a new battery ({@code battery}, {@code bench battery}): how to fly, how many seeds, where. */
 final class BatteryPlanOptions {
@@ -23,6 +27,10 @@ final class BatteryPlanOptions {
     @Option(names = "--runs", paramLabel = "N", defaultValue = "1",
             description = "Seeds per scenario: --seed, --seed + 1, ... (default ${DEFAULT-VALUE}).")
     int runs;
+
+    /** The command this is mixed into: where warnings go. */
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec mixee;
 
     /** The executor, its options checked. */
     BatteryExecution execution() throws InputException {
@@ -46,6 +54,11 @@ final class BatteryPlanOptions {
         }
         BatteryPlan.checkRuns(runs);
         List<Path> scenarios = BatteryPlan.scenarioFolders(dir, flight.minAltitudeM());
+        MediumConfig medium = flight.medium();
+        for (Path scenario : scenarios) {
+            flight.checkStarts(new ScenarioLoader().load(scenario, flight.minAltitudeM(), null), medium,
+                    mixee.commandLine().getErr());
+        }
         if (vehicles.vagrant() != null) {
             vehicles.vagrant().checkFleetFor(BatteryPlan.mostDrones(scenarios, flight.minAltitudeM()));
         }
@@ -57,7 +70,7 @@ final class BatteryPlanOptions {
                 clock, flight.minAltitudeM(), flight.linkModel().spec(), flight.protocolName(), flight.catalog().jars(),
                 flight.catalog().warnings(), FlightOptions.configDir(), flight.sitlBinary(),
                 flight.startJitter(), flight.wind(), flight.gpsNoiseM(), vehicles), runs, flight.seed);
-        plan.write(outDir, flight.protocol(), flight.medium());
+        plan.write(outDir, flight.protocol(), medium);
         System.out.println("collisionsim: battery of " + scenarios.size() + " scenarios × 2 × " + runs + " seeds ("
                 + plan.runs().size() + " runs) on " + flight.backend + ", "
                 + FlightOptions.pace(clock, speedup) + ", link "

@@ -7,13 +7,16 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.Set;
 import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.clock.ClockMode;
+import org.collisionsim.experiment.CloseStarts;
 import org.collisionsim.experiment.PluginSources;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
+import org.collisionsim.mission.Scenario;
 import org.collisionsim.api.InputException;
 import org.collisionsim.api.Protocol;
 import org.collisionsim.vehicle.LinkFaults;
@@ -84,6 +87,11 @@ final class FlightOptions {
     private ProtocolCatalog catalog;
 
 
+    @Option(names = "--allow-close-starts",
+            description = "Fly a scenario whose drones start closer than the collision distance (they collide at "
+                    + "once), with a warning, rather than refuse it.")
+    boolean allowCloseStarts;
+
     @Option(names = "--start-jitter", paramLabel = "S", defaultValue = "0",
             description = "Each drone starts its mission after a random (seeded) delay of up to S simulated seconds "
                     + "(default ${DEFAULT-VALUE}: all at once).")
@@ -106,6 +114,22 @@ final class FlightOptions {
             description = "Standard deviation, metres, of the emulator's reported positions on each horizontal axis "
                     + "(a slowly wandering GPS error, seeded; default ${DEFAULT-VALUE}: exact).")
     double gpsNoiseM;
+
+    /**
+     * Refuses a scenario whose drones start within the collision distance (one line naming the folder, the drones
+     * and the distance), or with {@code --allow-close-starts} warns of it on {@code err}.
+     */
+    void checkStarts(Scenario scenario, MediumConfig medium, PrintWriter err) throws InputException {
+        Optional<String> problem = CloseStarts.problem(scenario, medium);
+        if (problem.isEmpty()) {
+            return;
+        }
+        if (!allowCloseStarts) {
+            throw new InputException(scenario.folder(), problem.get() + "; move a start apart, or fly it anyway with "
+                    + "--allow-close-starts");
+        }
+        err.println("warning: " + scenario.folder() + ": " + problem.get() + "; flown anyway (--allow-close-starts)");
+    }
 
     double gpsNoiseM() throws InputException {
         return OptionRanges.nonNegative("--gps-noise", gpsNoiseM, MAX_GPS_NOISE_M);

@@ -2,6 +2,7 @@ package org.collisionsim.cli;
 
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.collisionsim.avoidance.MediumConfig;
 import org.collisionsim.experiment.ConsoleProgress;
 import org.collisionsim.experiment.Experiment;
 import org.collisionsim.experiment.ExperimentConfig;
@@ -95,12 +96,14 @@ final class RunCommand implements Callable<Integer> {
         }
         VehicleOptions vehicles = flight.vehicles(); // checked before the results folder is made
         Scenario scenario = new ScenarioLoader().load(scenarioDir, flight.minAltitudeM(), drones);
+        MediumConfig medium = flight.medium();
+        flight.checkStarts(scenario, medium, command.commandLine().getErr());
         ExperimentConfig config = ExperimentConfig.defaults(scenario.droneCount(), flight.speedup(),
                 flight.minAltitudeM(), flight.seed).withDisturbances(flight.startJitter(), flight.wind())
                 .withClock(flight.clock()).withMavlinkFaults(flight.mavlinkFaults())
                 .withGpsNoise(flight.gpsNoiseM());
         return new RunSpec(scenario, flight.backend, config, flight.sitlBinary(), FlightOptions.configDir(),
-                FlightOptions.outDir(out, scenario.name()), flight.protocol(), flight.medium(), flight.linkModel(),
+                FlightOptions.outDir(out, scenario.name()), flight.protocol(), medium, flight.linkModel(),
                 policy).withVehicles(vehicles).withWarnings(flight.catalog().warnings());
     }
 }

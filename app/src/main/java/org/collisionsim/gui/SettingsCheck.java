@@ -9,7 +9,9 @@ import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import org.collisionsim.avoidance.MediumConfig;
+import org.collisionsim.experiment.CloseStarts;
 import org.collisionsim.experiment.Experiment;
 import org.collisionsim.experiment.ExperimentConfig;
 import org.collisionsim.experiment.ProtocolCatalog;
@@ -138,8 +140,14 @@ public final class SettingsCheck {
             chosen.write(file, null);
             Protocol flownProtocol = protocolOn ? chosen.catalog().configure(chosen.name(), file)
                     : chosen.catalog().configure(NONE, null);
+            MediumConfig medium = MediumConfig.load(file);
+            Optional<String> close = CloseStarts.problem(flown, medium);
+            if (close.isPresent()) {
+                throw new InputException(flown.folder(), close.get() + "; move a start apart (the command line's "
+                        + "--allow-close-starts flies it anyway)");
+            }
             return new RunSpec(flown, backend, config, sitlBinary, configDir, outDir, flownProtocol,
-                    MediumConfig.load(file), link, Experiment.CollisionPolicy.STOP, vehicles)
+                    medium, link, Experiment.CollisionPolicy.STOP, vehicles)
                     .withWarnings(chosen.catalog().warnings());
         }
     }
