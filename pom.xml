@@ -19,6 +19,8 @@
     <!-- The tutorial's plug-in (docs/protocols.md), a project of its own on the API alone: built and unit-tested
          here, flown by the application's TutorialTest. -->
     <module>examples/neighbours</module>
+    <!-- Chapter 2 of the tutorial: vertical separation with the 3-D orders, flown by AltitudeLayersTest. -->
+    <module>examples/altitude-layers</module>
     <module>app</module>
   </modules>
 
