@@ -39,9 +39,14 @@ final class Cli {
 
     /** A copy of a thesis scenario folder, to run or to spoil. */
     static Path copyScenario(String name, Path into) throws IOException {
-        Path target = into.resolve(name);
+        return copyScenario(THESIS.resolve(name), into);
+    }
+
+    /** A copy of any scenario folder, under its own name in {@code into}. */
+    static Path copyScenario(Path scenario, Path into) throws IOException {
+        Path target = into.resolve(scenario.getFileName().toString());
         Files.createDirectories(target);
-        try (Stream<Path> files = Files.list(THESIS.resolve(name))) {
+        try (Stream<Path> files = Files.list(scenario)) {
             for (Path f : files.toList()) {
                 Files.copy(f, target.resolve(f.getFileName()));
             }
