@@ -467,7 +467,8 @@ final class PluginDrone implements DroneContext {
                     CommandResult.DENIED), 0, () -> false);
         }
         GeoPoint towards = edited.get(current).position();
-        boolean inMission = s.mode() == CopterMode.AUTO;
+        // in GUIDED for the engine's own climb, it is still on its mission: the new climb takes over
+        boolean inMission = s.mode() == CopterMode.AUTO || drone.action().climbing();
         CompletableFuture<CommandResult> back = new CompletableFuture<>();
         CompletionStage<OrderOutcome> accepted = outcome(() -> drone.mission().upload(edited).thenCompose(r -> {
             if (!r.ok()) {

@@ -189,6 +189,11 @@ public final class Action {
         return c;
     }
 
+    /** Whether a climb within the mission is under way: the drone is in GUIDED for it, still on its mission. */
+    public boolean climbing() {
+        return climb != null;
+    }
+
     /**
      * A climb within the mission, as {@link #climbInMission} started it. {@code started}: GUIDED's answer;
      * {@code resumed}: AUTO's at the altitude, or FAILED when another order ended the climb first.

@@ -30,9 +30,8 @@ import org.collisionsim.api.UtmPoint;
  * beyond {@code backBeyondM}; the layer is 0 with none counted, else one above the highest layer among them. Only
  * higher ids count, so the highest id flies its mission and the layers settle from it down.
  *
- * <p>One altitude order at a time: while it climbs the drone is in GUIDED, out of its mission, where a second
- * {@code changeAltitude} would only change the mission and leave it hovering (docs/protocols.md, "Orders"); so a
- * layer that changes during a climb is flown once that climb has arrived.
+ * <p>A new layer is flown at once: a {@code changeAltitude} given during the climb to the old layer takes over from
+ * it (docs/protocols.md, "Orders"), and the old one's arrival, which then ends REFUSED, is no longer looked at.
  */
 final class AltitudeLayers implements DroneProtocol {
 
@@ -56,7 +55,6 @@ final class AltitudeLayers implements DroneProtocol {
     private final Map<String, Long> stateNanos = new LinkedHashMap<>();
     private double missionAltM;
     private int layer;
-    private int flownLayer;
     private int maxLayer;
     /** The last altitude order (null before the first) and how it arrived (null while under way). */
     private Manoeuvre climb;
@@ -134,27 +132,19 @@ final class AltitudeLayers implements DroneProtocol {
         layer = next;
         maxLayer = Math.max(maxLayer, next);
         layerChanges++;
-        boolean climbing = climb != null && arrival == null;
-        drone.log(String.format(Locale.ROOT, "layer %d, counting drones %s: altitude %.1f m%s", next, counted,
-                altitudeM(next), climbing ? ", once the climb under way has ended" : ""));
-        if (!climbing) {
-            fly();
-        }
-    }
-
-    private void fly() {
-        flownLayer = layer;
-        climb = drone.changeAltitude(altitudeM(layer));
+        drone.log(String.format(Locale.ROOT, "layer %d, counting drones %s: altitude %.1f m", next, counted,
+                altitudeM(next)));
+        Manoeuvre order = drone.changeAltitude(altitudeM(next));
+        climb = order;
         arrival = null;
-        climb.arrived().thenAccept(this::arrived);
+        order.arrived().thenAccept(outcome -> arrived(order, outcome));
     }
 
-    /** The climb ended: DONE there, or REFUSED (another order came first) or TIMED_OUT; the engine logs why. */
-    private void arrived(OrderOutcome outcome) {
-        account();
-        arrival = outcome;
-        if (layer != flownLayer) {
-            fly();
+    /** A climb ended: DONE there, or REFUSED or TIMED_OUT (the engine logs why); only the last one counts. */
+    private void arrived(Manoeuvre order, OrderOutcome outcome) {
+        if (order == climb) {
+            account();
+            arrival = outcome;
         }
     }
 
@@ -165,7 +155,7 @@ final class AltitudeLayers implements DroneProtocol {
     /** NORMAL: in layer 0 and arrived at the mission's altitude (or never left it). */
     private String state() {
         boolean arrived = climb == null || arrival != null && arrival.done();
-        return layer == 0 && flownLayer == 0 && arrived ? DroneStats.NORMAL : LAYERED;
+        return layer == 0 && arrived ? DroneStats.NORMAL : LAYERED;
     }
 
     /** Adds the time since the last change to the state it was in, before a change. */

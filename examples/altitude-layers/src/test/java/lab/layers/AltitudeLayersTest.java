@@ -71,9 +71,8 @@ class AltitudeLayersTest {
         Swarm swarm = swarm(FakeDrone.offset(HOME, 0, 0, MISSION_M), FakeDrone.offset(HOME, 40, 0, MISSION_M),
                 FakeDrone.offset(HOME, 0, 40, MISSION_M), FakeDrone.offset(HOME, 40, 40, MISSION_M));
         swarm.advance(Duration.ofSeconds(2));
-        // the layers settle at once, but each drone flies one altitude order at a time
-        assertEquals(List.of(MISSION_M + 5), altitudes(swarm.drone(1)));
-        assertEquals("drone 1: layer 3, counting drones [2, 3, 4]: altitude 35.0 m, once the climb under way has ended",
+        // the layers settle from the highest id down, each change ordered at once
+        assertEquals("drone 1: layer 3, counting drones [2, 3, 4]: altitude 35.0 m",
                 swarm.drone(1).logLines().get(2));
         for (int s = 0; s < 20; s++) {
             for (int id = 1; id <= 4; id++) {
@@ -82,8 +81,8 @@ class AltitudeLayersTest {
             swarm.advance(TICK);
         }
         Map<Integer, DroneStats> stats = swarm.finishTest();
-        // drone 1 went to layer 1, then straight to layer 3 once there; drone 2 to 1, then 2
-        Map<Integer, List<Double>> ordered = Map.of(1, List.of(25.0, 35.0), 2, List.of(25.0, 30.0),
+        // drone 1 went to layer 1, 2, then 3 as the layers above it settled; drone 2 to 1, then 2
+        Map<Integer, List<Double>> ordered = Map.of(1, List.of(25.0, 30.0, 35.0), 2, List.of(25.0, 30.0),
                 3, List.of(25.0), 4, List.of());
         for (int id = 1; id <= 4; id++) {
             assertEquals(ordered.get(id), altitudes(swarm.drone(id)), "drone " + id + "'s altitude orders");
