@@ -24,8 +24,8 @@ import org.collisionsim.report.RunResult;
  * measures; a step that fails ends the probe and says which in {@code failedStep}. Drone 2 only flies.
  *
  * <ol>
- * <li>changeAltitude(+10 m): the time to arrive, the item before and after, then the largest altitude error over the
- * next 10 s;</li>
+ * <li>changeAltitude(+6 m), then 1 s into that climb changeAltitude(+10 m), which takes over: the first's arrival, the
+ * time to arrive, the item before and after, then the largest altitude error over the next 10 s;</li>
  * <li>setVelocity(4 north, 0, 1 up) held for 14 s (past ArduCopter's 3 s velocity timeout): the mean velocity over
  * its last 4 s, and the climb the drone reports then;</li>
  * <li>flyTo 40 m north and 5 m down: the time to arrive and the distance then;</li>
@@ -69,10 +69,14 @@ public final class OrdersProbe implements DroneProtocol {
 
     private void changeAltitude() {
         OwnState s = drone.state();
-        double target = waypoint(2).position().altM() + 10;
+        double first = waypoint(2).position().altM() + 6;
+        double target = first + 4;
         long t0 = drone.nowNanos();
         measures.put("altitudeItemBefore", (double) s.currentWaypoint());
-        drone.changeAltitude(target).arrived().thenAccept(o -> {
+        // a second altitude order 1 s into the climb takes over from the first
+        drone.changeAltitude(first).arrived().thenAccept(o -> measures.put("altitudeFirstSuperseded",
+                o.status() == OrderOutcome.Status.REFUSED ? 1.0 : 0.0));
+        drone.after(Duration.ofSeconds(1), () -> drone.changeAltitude(target).arrived().thenAccept(o -> {
             if (!check("changeAltitude", o)) {
                 return;
             }
@@ -81,7 +85,7 @@ public final class OrdersProbe implements DroneProtocol {
             measures.put("altitudeModeAuto", "AUTO".equals(drone.state().mode()) ? 1.0 : 0.0);
             worstOver(Duration.ofSeconds(10), () -> Math.abs(drone.state().position().altM() - target),
                     "altitudeHeldErrM", this::velocity);
-        });
+        }));
     }
 
     private void velocity() {
@@ -189,6 +193,7 @@ public final class OrdersProbe implements DroneProtocol {
         // changeAltitude: within the mission, at the same item, held
         assertThat(m.get("altitudeItemBefore")).isEqualTo(2.0);
         assertThat(m.get("altitudeItemAfter")).isEqualTo(2.0);
+        assertThat(m.get("altitudeFirstSuperseded")).as("the first climb's arrival").isEqualTo(1.0);
         assertThat(m.get("altitudeModeAuto")).isEqualTo(1.0);
         assertThat(m.get("altitudeS")).as("10 m at up to 2.5 m/s").isBetween(3.0, 12.0);
         assertThat(m.get("altitudeHeldErrM")).as("held within 1 m").isLessThanOrEqualTo(1.0);
