@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.ResourceLock;
 
-/** The other built-in plug-ins flown: the DTN message reaches drone 2, MBCAP keeps head-on drones apart. */
+/** The other built-in plug-ins flown: the DTN drones' messages reach each other, MBCAP keeps head-on drones apart. */
 @ResourceLock(Flights.ONE_FLIGHT_AT_A_TIME)
 class PluginFlightTest {
 
@@ -28,19 +28,22 @@ class PluginFlightTest {
     }
 
     @Test
-    void theDtnMessageOfDroneOneReachesDroneTwo() throws Exception {
+    void theDtnDronesMessagesReachEachOtherDirectly() throws Exception {
         RunResult r = fly("1-perpendicular", "dtn");
-        DroneResult source = r.drones().get(0);
-        DroneResult other = r.drones().get(1);
-        assertThat(source.counters()).containsEntry("gotMessage", 1L).containsEntry("hops", 0L)
-                .containsEntry("delayMs", 0L);
-        assertThat(source.counters().get("datagramsSent")).as("hellos and the message").isGreaterThan(100);
-        // Unrestricted link, drones side by side: drone 2 has it after a hello period or two.
-        assertThat(other.counters()).containsEntry("gotMessage", 1L).containsEntry("hops", 1L);
-        assertThat(other.counters().get("delayMs")).isBetween(0L, 5_000L);
-        assertThat(other.stateTimesS().get("WAITING")).isLessThan(5.0);
-        assertThat(other.stateTimesS().get("HOLDING")).isGreaterThan(100.0);
-        assertThat(log.toString()).contains("drone 2: got the message from drone 1 after");
+        // Unrestricted link: every message goes to the other drone, its destination, within a tick or two.
+        long created = 0;
+        long delivered = 0;
+        for (DroneResult d : r.drones()) {
+            assertThat(d.counters().get("created")).as("drone %d", d.id()).isGreaterThan(5);
+            assertThat(d.counters().get("hellosSent")).isGreaterThan(100);
+            assertThat(d.measures().get("hopsMean")).isEqualTo(1.0);
+            assertThat(d.measures().get("latencyMaxS")).isLessThan(2.0);
+            assertThat(d.stateTimesS().get("NORMAL")).isGreaterThan(100.0);
+            created += d.counters().get("created");
+            delivered += d.counters().get("delivered");
+        }
+        assertThat(delivered).as("all but those made in the last instants").isBetween(created - 2, created);
+        assertThat(r.configuration()).containsEntry("protocol.dtn.router", "epidemic");
     }
 
     @Test

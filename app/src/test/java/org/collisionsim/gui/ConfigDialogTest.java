@@ -229,7 +229,8 @@ class ConfigDialogTest {
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS).using(robot);
             GuiHarness.awaitChecked(config);
             // what `collisionsim protocols` lists, the jar's included; "none" is the protocol switched off
-            awaitContents(config.comboBox("protocolName").target(), "dtn", "mbcap", "quiet", "thesis");
+            awaitContents(config.comboBox("protocolName").target(), "dtn", "epidemic", "mbcap", "quiet", "spray-and-wait",
+                    "thesis");
             config.comboBox("protocolName").requireSelection("thesis");
             GuiHarness.choose(config.comboBox("protocolName"), "quiet");
             GuiHarness.awaitChecked(config);
