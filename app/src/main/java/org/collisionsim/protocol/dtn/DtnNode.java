@@ -22,7 +22,8 @@ import org.collisionsim.api.Datagram;
  *       hello asks for the vector (at most once a hello period), and gets it in parts ({@link Neighbour});</li>
  *   <li>knowing what the neighbour has, it sends it, to it alone ({@code Radio.sendTo}), what the router says of
  *       the messages it lacks ({@link Router}), its own destination's first, at most {@code messagesPerTick} a
- *       tick, and counts them as the neighbour's in its model;</li>
+ *       tick, and counts them as the neighbour's in its model; a message taken from another drone waits until
+ *       the model was confirmed after it came ({@link Neighbour});</li>
  *   <li>a lost datagram shows as a hello whose digest the model did not predict: the vector is asked for again and
  *       what is still missing sent again.</li>
  * </ol>
@@ -246,8 +247,8 @@ final class DtnNode {
             if (budget == 0) {
                 break;
             }
-            if (n.has(c.key())) {
-                continue;
+            if (n.has(c.key()) || c.message.id().source() != self && n.confirmedNanos <= c.storedNanos) {
+                continue; // it has it, or may have been sent it by another since it was taken here
             }
             Router.Handover h = router.plan(c, n.id);
             if (h == null) {

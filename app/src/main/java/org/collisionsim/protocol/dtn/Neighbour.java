@@ -10,7 +10,10 @@ import java.util.Set;
  * summary vector (the ids it has, held or delivered) made of the last vector it sent and of what was sent to it
  * since. The model is trusted while the other's hellos announce the digest the model predicts; a hello heard after
  * the last change the model assumed that announces another digest makes it stale, and the vector is asked for again.
- * The model is kept when the drone goes out of range: met again with an unchanged digest, nothing is asked (the
+ * A message this drone took from another is offered to it only once the model was confirmed after the message
+ * came (a vector, or a hello with the predicted digest): another drone in range may have sent it the same message
+ * meanwhile, and a hello that no longer matches shows it, so that dense swarms are spared the duplicates of a
+ * broadcast storm, for at most a hello period more per hop. The model is kept when the drone goes out of range: met again with an unchanged digest, nothing is asked (the
  * paper's cache of recent encounters, by content rather than by time).
  */
 final class Neighbour {
@@ -32,6 +35,8 @@ final class Neighbour {
     /** When the model last changed: a vector arrived, or something was sent to it. */
     private long modelNanos = NEVER;
     long requestedNanos = NEVER;
+    /** When the model was last confirmed: its vector arrived, or a hello announced the digest it predicts. */
+    long confirmedNanos = NEVER;
     // the vector being received, part by part
     private long partsDigest;
     private long[][] parts;
@@ -45,9 +50,12 @@ final class Neighbour {
         heardNanos = Math.max(heardNanos, atNanos);
         helloNanos = atNanos;
         helloDigest = digest;
-        if (modelled && atNanos > modelNanos && digest == expectedDigest) { // what was sent to it arrived
-            deliveredNews.addAll(deliveredAssumed);
-            deliveredAssumed.clear();
+        if (modelled && digest == expectedDigest) {
+            confirmedNanos = Math.max(confirmedNanos, atNanos);
+            if (atNanos > modelNanos) { // what was sent to it arrived
+                deliveredNews.addAll(deliveredAssumed);
+                deliveredAssumed.clear();
+            }
         }
     }
 
@@ -111,6 +119,7 @@ final class Neighbour {
         modelled = true;
         expectedDigest = digest;
         modelNanos = nowNanos;
+        confirmedNanos = nowNanos;
     }
 
     /** A message was sent to it at {@code nowNanos}: it will hold it (or, its destination, list it delivered). */

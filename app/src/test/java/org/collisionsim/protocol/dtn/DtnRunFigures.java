@@ -62,12 +62,12 @@ record DtnRunFigures(String protocol, String link, long created, long delivered,
 
     static String header() {
         return "| protocol | link | created | delivered | delivery ratio | latency mean / median / 95th / max (s) "
-                + "| hops | overhead ratio | buffer mean / max | kB sent |\n|---|---|---|---|---|---|---|---|---|---|";
+                + "| hops | overhead ratio | duplicates | buffer mean / max | kB sent |\n|---|---|---|---|---|---|---|---|---|---|---|";
     }
 
     String row() {
-        return String.format(Locale.ROOT, "| %s | %s | %d | %d | %.1f %% | %.1f / %.1f / %.1f / %.1f | %.2f | %.2f | %.1f / %d "
+        return String.format(Locale.ROOT, "| %s | %s | %d | %d | %.1f %% | %.1f / %.1f / %.1f / %.1f | %.2f | %.2f | %d | %.1f / %d "
                         + "| %d |", protocol, link, created, delivered, 100 * deliveryRatio, latencyMeanS, latencyMedianS,
-                latencyP95S, latencyMaxS, hopsMean, overheadRatio, bufferMean, bufferMax, bytesSent / 1000);
+                latencyP95S, latencyMaxS, hopsMean, overheadRatio, duplicates, bufferMean, bufferMax, bytesSent / 1000);
     }
 }
