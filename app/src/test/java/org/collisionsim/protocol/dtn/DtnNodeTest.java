@@ -65,16 +65,19 @@ class DtnNodeTest {
         }
     }
 
+    /** A pair that loses the first datagram of {@code kind}. */
+    private static Pair losingTheFirst(Class<? extends Wire.Frame> kind) {
+        boolean[] once = {true};
+        return new Pair(f -> {
+            boolean lose = kind.isInstance(f) && once[0];
+            once[0] &= !lose;
+            return lose;
+        });
+    }
+
     @Test
     void aLostMessageIsSentAgainOnceTheNeighboursHelloShowsItMissing() {
-        boolean[] once = {true};
-        Pair p = new Pair(f -> {
-            if (f instanceof Wire.Data && once[0]) {
-                once[0] = false;
-                return true;
-            }
-            return false;
-        });
+        Pair p = losingTheFirst(Wire.Data.class);
         Message m = p.nodes[0].create(0, 2);
         Message other = p.nodes[0].create(0, 3);
         p.run(5000);
@@ -87,14 +90,7 @@ class DtnNodeTest {
 
     @Test
     void aLostPartOfTheSummaryVectorIsAskedForAgain() {
-        boolean[] once = {true};
-        Pair p = new Pair(f -> {
-            if (f instanceof Wire.SummaryPart && once[0]) {
-                once[0] = false;
-                return true;
-            }
-            return false;
-        });
+        Pair p = losingTheFirst(Wire.SummaryPart.class);
         Message m = p.nodes[0].create(0, 3);
         p.run(5000);
         assertThat(p.lost).hasSize(1);

@@ -4,6 +4,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 
 /** The buffer: its drop policies, TTL expiry, the summary vector's digest, the occupancy it reports. */
 class MessageStoreTest {
@@ -19,25 +21,17 @@ class MessageStoreTest {
         return store.copies().stream().map(c -> c.message.id().seq()).toList();
     }
 
-    @Test
-    void aFullBufferDropsTheMessageMadeFirstUnderOldest() {
-        MessageStore store = new MessageStore(2, DropPolicy.OLDEST);
+    /** OLDEST drops the message made first (1), FIFO the one taken first (2), whenever it was made. */
+    @ParameterizedTest
+    @CsvSource({"OLDEST, 1, 2", "FIFO, 2, 1"})
+    void aFullBufferDropsThePolicysVictim(DropPolicy policy, int dropped, int kept) {
+        MessageStore store = new MessageStore(2, policy);
         store.add(message(2, 20), 0, 20 * S);
         store.add(message(1, 10), 0, 21 * S); // made earlier, taken later
         MessageStore.Added a = store.add(message(3, 30), 0, 30 * S);
         assertThat(a.stored()).isTrue();
-        assertThat(a.dropped().message.id().seq()).isEqualTo(1);
-        assertThat(held(store)).containsExactly(2, 3);
-    }
-
-    @Test
-    void aFullBufferDropsTheMessageHeldLongestUnderFifo() {
-        MessageStore store = new MessageStore(2, DropPolicy.FIFO);
-        store.add(message(2, 20), 0, 20 * S);
-        store.add(message(1, 10), 0, 21 * S);
-        MessageStore.Added a = store.add(message(3, 30), 0, 30 * S);
-        assertThat(a.dropped().message.id().seq()).isEqualTo(2);
-        assertThat(held(store)).containsExactly(1, 3);
+        assertThat(a.dropped().message.id().seq()).isEqualTo(dropped);
+        assertThat(held(store)).containsExactlyInAnyOrder(kept, 3);
     }
 
     @Test
