@@ -7,6 +7,8 @@ import io.dronefleet.mavlink.common.ParamSet;
 import io.dronefleet.mavlink.common.RcChannelsOverride;
 import io.dronefleet.mavlink.common.RequestDataStream;
 import io.dronefleet.mavlink.common.SetMode;
+import io.dronefleet.mavlink.common.SetPositionTargetGlobalInt;
+import io.dronefleet.mavlink.common.SetPositionTargetLocalNed;
 import java.util.List;
 import org.collisionsim.api.GeoPoint;
 import org.collisionsim.mavlink.CopterMode;
@@ -21,7 +23,8 @@ import org.collisionsim.mavlink.DroneState;
  *
  * <p>This class only wires the parts together along ArduCopter's own seams and routes messages to them:
  * {@link CopterParameters}, {@link MissionServer}, {@link FlightModes} (with {@link LandDetector} and
- * {@link RcThrottle}), {@link Navigator}, {@link PositionController} and {@link TelemetryStreams}.
+ * {@link RcThrottle}), {@link PositionTargets}, {@link Navigator}, {@link PositionController} and
+ * {@link TelemetryStreams}.
  */
 public final class EmulatedCopter {
 
@@ -43,6 +46,7 @@ public final class EmulatedCopter {
     private final MissionServer mission;
     private final Navigator navigator;
     private final FlightModes modes;
+    private final PositionTargets targets;
     private final TelemetryStreams telemetry;
     private long now;
 
@@ -75,7 +79,9 @@ public final class EmulatedCopter {
                 MAVPROXY_SYSTEM_ID, MAVPROXY_COMPONENT_ID);
         this.navigator = new Navigator(params, position, mission, ground, frame, outbox);
         this.modes = new FlightModes(options, ekf, params, position, navigator, mission, ground, throttle, outbox);
-        this.telemetry = new TelemetryStreams(bootNanos, ekf, frame, position, modes, mission, outbox, gps);
+        this.targets = new PositionTargets(position, frame, modes);
+        this.telemetry = new TelemetryStreams(bootNanos, ekf, frame, position, modes, mission, outbox, gps,
+                options.vzPositiveUp());
         advanceTo(bootNanos);
     }
 
@@ -125,6 +131,14 @@ public final class EmulatedCopter {
         } else if (payload instanceof RequestDataStream r) {
             if (addressedToMe(r.targetSystem())) {
                 telemetry.onRequestDataStream(r, now);
+            }
+        } else if (payload instanceof SetPositionTargetLocalNed t) {
+            if (addressedToMe(t.targetSystem())) {
+                targets.onLocalNed(t, now);
+            }
+        } else if (payload instanceof SetPositionTargetGlobalInt t) {
+            if (addressedToMe(t.targetSystem())) {
+                targets.onGlobalInt(t, now);
             }
         } else if (payload instanceof RcChannelsOverride rc) {
             if (addressedToMe(rc.targetSystem())) {

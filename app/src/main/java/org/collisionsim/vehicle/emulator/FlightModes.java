@@ -13,9 +13,10 @@ import org.collisionsim.mission.MissionItem;
  * The flight mode and the arming state, and the commands that change them (ArduCopter's set_mode, each mode's
  * init, AP_Arming and the COMMAND_LONGs of GCS_MAVLink), with 3.5's answers: SET_MODE is acknowledged as a
  * COMMAND_ACK for message 11, DO_SET_MODE is UNSUPPORTED before 4.x, arming needs a 3D fix and an armable mode.
- * Entering a mode sets up the navigator and the position controller; the navigator then flies it.
+ * Entering a mode sets up the navigator and the position controller; the navigator then flies it. Guided go-tos
+ * and velocities are flown only in GUIDED.
  */
-final class FlightModes implements MissionServer.Autopilot {
+final class FlightModes implements MissionServer.Autopilot, PositionTargets.Guided {
 
     /** SET_MODE's message id, which 3.5 puts in the COMMAND_ACK it answers SET_MODE with. */
     private static final int SET_MODE_MSG_ID = 11;
@@ -93,8 +94,27 @@ final class FlightModes implements MissionServer.Autopilot {
     }
 
     @Override
+    public void flyTo(LocalPoint p) {
+        if (mode == FlightMode.GUIDED) {
+            navigator.guidedGoTo(p);
+        }
+    }
+
+    @Override
+    public void flyVelocity(double eastMps, double northMps, double upMps, long nowNanos) {
+        if (mode == FlightMode.GUIDED) {
+            navigator.guidedVelocity(eastMps, northMps, upMps, nowNanos);
+        }
+    }
+
+    /**
+     * In AUTO, the mission restarts at once at the item (even the current one): a 3-D leg to it from where the
+     * copter is headed; once the mission has ended, as in GUIDED or any other mode, only the current item changes
+     * (SITL 3.5.7, docs/orders-notes.md).
+     */
+    @Override
     public boolean restartAt(int seq, long nowNanos) {
-        if (mode != FlightMode.AUTO) {
+        if (mode != FlightMode.AUTO || navigator.missionEnded()) {
             return false;
         }
         navigator.startMission(Math.max(1, seq), nowNanos);

@@ -33,8 +33,8 @@ final class MissionServer {
         boolean goTo(MissionItem item);
 
         /**
-         * MISSION_SET_CURRENT to a valid item: whether the mission is being flown and restarted there (AUTO), in
-         * which case the navigator reports MISSION_CURRENT itself.
+         * MISSION_SET_CURRENT to a valid item: whether the mission is being flown and restarted there (AUTO, the
+         * mission not yet ended), in which case the navigator reports MISSION_CURRENT itself.
          */
         boolean restartAt(int seq, long nowNanos);
     }

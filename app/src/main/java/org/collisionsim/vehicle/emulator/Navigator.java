@@ -5,25 +5,32 @@ import org.collisionsim.mission.MissionItem;
 
 /**
  * What the copter is working on and when it is done (ArduCopter's mode_auto / mode_guided / mode_rtl / mode_land
- * logic above the position controller): take-offs, guided go-tos, RTL and LAND, and the mission flown in AUTO, item
- * by item, with MISSION_ITEM_REACHED and MISSION_CURRENT as SITL sends them. As in 3.5, a waypoint without a hold
- * time is "fast": passed at speed, reached when the track's target gets there ({@link WaypointTrack}); the
- * landing that follows a mission's last waypoint stops the copter as BRAKE does and descends at once, and the copter
- * disarms as soon as it has landed (3.5's mission end), as in LAND mode.
+ * logic above the position controller): take-offs, guided go-tos and velocities, RTL and LAND, and the mission flown
+ * in AUTO, item by item, with MISSION_ITEM_REACHED and MISSION_CURRENT as SITL sends them. As in 3.5, every leg is a
+ * straight 3-D line to the item at its altitude, from the last leg's target point or, when none was being flown,
+ * from where the copter stops ({@link PositionController#flyTo}), and a waypoint without a hold time is "fast":
+ * passed at speed, reached when the track's target gets there
+ * ({@link WaypointTrack}); the landing that follows a mission's last waypoint stops the copter as BRAKE does and
+ * descends at once, and the copter disarms as soon as it has landed (3.5's mission end), as in LAND mode. The item a
+ * leg flies to is the one loaded when the leg started: a mission uploaded again on the way changes the next legs,
+ * not this one.
  */
 final class Navigator {
 
     private static final long SECOND_NANOS = 1_000_000_000L;
     /** A take-off or guided go-to has reached its altitude within this. */
     private static final double ALTITUDE_REACHED_M = 0.5;
-    /** A mission waypoint counts as reached within WPNAV_RADIUS and this much altitude. */
-    private static final double WAYPOINT_ALTITUDE_M = 1.0;
+    /**
+     * A guided velocity is flown for this long after the last one came, then the copter stops (3.5's
+     * GUIDED_POSVEL_TIMEOUT_MS; SITL flew a single command for about 3 s).
+     */
+    private static final long VELOCITY_TIMEOUT_NANOS = 3_000_000_000L;
     private static final int FRAME_GLOBAL = 0;
     private static final int FRAME_GLOBAL_INT = 5;
 
     private enum Task {
-        NONE, GUIDED_TAKEOFF, GUIDED_GOTO, MISSION_NAV, MISSION_TAKEOFF, MISSION_HOLD, MISSION_LAND_APPROACH,
-        MISSION_LANDING, MISSION_LANDED, MISSION_DONE, LAND, RTL_CLIMB, RTL_RETURN, RTL_LAND
+        NONE, GUIDED_TAKEOFF, GUIDED_GOTO, GUIDED_VELOCITY, MISSION_NAV, MISSION_TAKEOFF, MISSION_HOLD, MISSION_LOITER,
+        MISSION_LAND_APPROACH, MISSION_LANDING, MISSION_LANDED, MISSION_DONE, LAND, RTL_CLIMB, RTL_RETURN, RTL_LAND
     }
 
     private final CopterParameters params;
@@ -33,8 +40,11 @@ final class Navigator {
     private final LocalFrame frame;
     private final Outbox outbox;
     private Task task = Task.NONE;
+    /** The mission item the current leg flies to, as it was when the leg started. */
+    private MissionItem flying;
     private int lastReachedSeq = -1;
     private long holdUntilNanos;
+    private long velocityUntilNanos;
 
     Navigator(CopterParameters params, PositionController position, MissionServer mission, LandDetector ground,
               LocalFrame frame, Outbox outbox) {
@@ -59,20 +69,43 @@ final class Navigator {
         return task == Task.RTL_LAND || task == Task.MISSION_LANDED;
     }
 
+    /**
+     * Whether the mission flown in AUTO has come to its end (3.5's mission complete): MISSION_SET_CURRENT then only
+     * changes the current item, the copter does not move.
+     */
+    boolean missionEnded() {
+        return task == Task.MISSION_DONE || task == Task.MISSION_LANDED;
+    }
+
     /** A mode without a task of its own (STABILIZE, LOITER, BRAKE, a GUIDED hold). */
     void idle() {
         task = Task.NONE;
     }
 
     void guidedTakeOff(double altM) {
-        position.flyTo(position.eastM(), position.northM(), altM, false);
+        position.climbHere(altM);
         task = Task.GUIDED_TAKEOFF;
     }
 
+    /** MISSION_ITEM with current = 2. */
     void guidedGoTo(MissionItem item) {
-        LocalPoint p = local(item);
+        guidedGoTo(local(item));
+    }
+
+    /** A guided go-to (SET_POSITION_TARGET_* with a position, or MISSION_ITEM current = 2): a 3-D leg there. */
+    void guidedGoTo(LocalPoint p) {
         position.flyTo(p.eastM(), p.northM(), p.upM(), false);
         task = Task.GUIDED_GOTO;
+    }
+
+    /**
+     * A guided velocity (east, north, up) replaces the one flown at once; {@link #VELOCITY_TIMEOUT_NANOS} after the
+     * last one the copter brakes to a stop and holds where it stopped.
+     */
+    void guidedVelocity(double eastMps, double northMps, double upMps, long nowNanos) {
+        position.flyVelocity(eastMps, northMps, upMps);
+        velocityUntilNanos = nowNanos + VELOCITY_TIMEOUT_NANOS;
+        task = Task.GUIDED_VELOCITY;
     }
 
     void land(long nowNanos) {
@@ -94,6 +127,7 @@ final class Navigator {
         for (int s = seq; s < mission.size(); s++) {
             mission.setCurrentSeq(s);
             MissionItem item = mission.item(s);
+            flying = item;
             switch (item.command()) {
                 case MavCmdId.NAV_WAYPOINT, MavCmdId.NAV_LOITER_TIME, MavCmdId.NAV_LOITER_UNLIM,
                         MavCmdId.NAV_SPLINE_WAYPOINT -> {
@@ -104,8 +138,7 @@ final class Navigator {
                     return;
                 }
                 case MavCmdId.NAV_TAKEOFF -> {
-                    double altM = Math.max(relativeAltM(item), position.upM());
-                    position.flyTo(position.eastM(), position.northM(), altM, false);
+                    position.climbHere(Math.max(relativeAltM(item), position.upM()));
                     task = Task.MISSION_TAKEOFF;
                     mission.sendCurrent();
                     return;
@@ -151,8 +184,14 @@ final class Navigator {
                     task = Task.NONE;
                 }
             }
+            case GUIDED_VELOCITY -> {
+                if (nowNanos > velocityUntilNanos) {
+                    position.flyVelocity(0, 0, 0);
+                    task = Task.NONE;
+                }
+            }
             case MISSION_NAV -> {
-                if (position.destinationReached() && position.altitudeErrorM() < WAYPOINT_ALTITUDE_M) {
+                if (position.destinationReached()) {
                     itemReached(nowNanos);
                 }
             }
@@ -206,10 +245,10 @@ final class Navigator {
         int seq = mission.currentSeq();
         lastReachedSeq = seq;
         outbox.send(MissionItemReached.builder().seq(seq).build());
-        MissionItem item = mission.item(seq);
+        MissionItem item = flying;
         boolean holds = item.command() == MavCmdId.NAV_WAYPOINT || item.command() == MavCmdId.NAV_LOITER_TIME;
         if (item.command() == MavCmdId.NAV_LOITER_UNLIM) {
-            task = Task.MISSION_DONE;
+            task = Task.MISSION_LOITER;
             position.stopAtTarget();
         } else if (holds && item.param1() > 0) {
             // param1 of a waypoint is its hold time in seconds

@@ -2,11 +2,12 @@ package org.collisionsim.vehicle.emulator;
 
 /**
  * The copter's motion (ArduCopter's AC_WPNav and AC_PosControl, with the airframe reduced to a point): where it is,
- * how fast it moves, and how it flies toward what the modes and the navigator ask of it. Horizontally it flies a
- * track to a destination ({@link WaypointTrack}: chasing a target point with the square-root controller), holds a
- * stopping point, follows a LOITER/BRAKE hold point, or lets the velocity decay; vertically it holds an altitude,
- * descends to land, or climbs at the pilot's rate. Positions are in the {@link LocalFrame}. Figures and where they
- * come from: docs/emulator-fidelity.md.
+ * how fast it moves, and how it flies toward what the modes and the navigator ask of it. It flies a straight 3-D
+ * track to a destination ({@link WaypointTrack}: chasing a target point with the square-root controller, its
+ * altitude riding on the target's), follows a velocity (GUIDED's velocity controller), holds a stopping point,
+ * follows a LOITER/BRAKE hold point, or lets the velocity decay; vertically it also holds an altitude, descends to
+ * land, or climbs at the pilot's rate. Positions are in the {@link LocalFrame}. Figures and where they come from:
+ * docs/emulator-fidelity.md.
  */
 final class PositionController {
 
@@ -35,10 +36,37 @@ final class PositionController {
     static final long DESCENT_LATENCY_NANOS = 500_000_000L;
     /** Above this ground speed the heading follows the track. */
     private static final double HEADING_FROM_TRACK_MPS = 0.5;
+    /** AC_PosControl keeps its vertical stopping point within this above and below the copter. */
+    private static final double STOPPING_UP_MAX_M = 3.0;
+    private static final double STOPPING_DOWN_MAX_M = 2.0;
     /** An altitude target above this makes an armed copter on the ground lift off. */
     private static final double LIFT_OFF_TARGET_M = 0.5;
 
-    private enum Vertical { PILOT, ALTITUDE, DESCEND }
+    /**
+     * AC_PosControl's limit on the speed a position error adds to a velocity that is being followed (its
+     * POSCONTROL_VEL_XY_MAX_FROM_POS_ERR).
+     */
+    private static final double VELOCITY_PULL_MAX_MPS = 2.0;
+    /**
+     * How SITL 3.5.7's copter follows a commanded velocity (GUIDED), fitted to its answers to one vx = 3 m/s, to
+     * vy = -3 m/s at 2 Hz and to vx = 8 m/s from a 5 m/s cruise (docs/emulator-fidelity.md, "Orders in flight"):
+     * the velocity it flies passes three first-order lags of this time constant (the lean building up: nothing for
+     * some 0.5 s, then about 1.3 m/s², overshooting a single command's 3 m/s by 0.45 m/s) ...
+     */
+    private static final double VELOCITY_LAG_S = 0.3;
+    /**
+     * ... and the pull toward the position target grows by this per metre of error: fitted with the lags, weaker
+     * than 3.5's POS_XY_P of 1/s.
+     */
+    private static final double VELOCITY_PULL_PER_S = 0.6;
+
+    /**
+     * What the copter flies horizontally when no LOITER/BRAKE stop is under way: a track, a point held, nothing (the
+     * velocity decays), or a velocity.
+     */
+    private enum Horizontal { TRACK, POINT, RELEASED, VELOCITY }
+
+    private enum Vertical { PILOT, ALTITUDE, DESCEND, VELOCITY }
 
     private final CopterParameters params;
     private final WindGusts wind;
@@ -52,15 +80,24 @@ final class PositionController {
     private double headingDeg;
 
     private final WaypointTrack track = new WaypointTrack();
-    /** Flying {@link #track} (else holding a point, or no horizontal target). */
-    private boolean tracking;
+    private Horizontal horizontal = Horizontal.RELEASED;
     /** The velocity the square-root controller asked for at the last step on the track (null: none yet). */
     private double[] lastAskedVelocity;
-    private boolean steerToPoint;
     private Vertical vertical = Vertical.PILOT;
+    /** The point held, or the position target a followed velocity moves on. */
     private double targetEast;
     private double targetNorth;
     private double targetUp;
+    /** A followed velocity: the one commanded, and the one the position target moves at, which ramps toward it. */
+    private double commandedEastMps;
+    private double commandedNorthMps;
+    private double commandedUpMps;
+    private double desiredEastMps;
+    private double desiredNorthMps;
+    private double desiredUpMps;
+    /** The velocity asked of the airframe after the first and the second of its {@link #VELOCITY_LAG_S} lags. */
+    private final double[] laggedOnce = new double[2];
+    private final double[] laggedTwice = new double[2];
     private double holdDecelMps2;
     private long descentStartNanos;
     /** LOITER/POSHOLD/BRAKE: the stop under way (null: none), the point held, how it still moves, the command. */
@@ -118,13 +155,14 @@ final class PositionController {
 
     /** To the track's destination, or to the point held. */
     double horizontalDistanceToTargetM() {
-        return tracking ? Math.hypot(track.destinationEastM() - east, track.destinationNorthM() - north)
+        return horizontal == Horizontal.TRACK
+                ? Math.hypot(track.destination().eastM() - east, track.destination().northM() - north)
                 : Math.hypot(targetEast - east, targetNorth - north);
     }
 
     /** Whether the track's destination counts as reached ({@link WaypointTrack#reached}); false when not on one. */
     boolean destinationReached() {
-        return tracking && track.reached(east, north, params.si(CopterParam.WPNAV_RADIUS));
+        return horizontal == Horizontal.TRACK && track.reached(here(), params.si(CopterParam.WPNAV_RADIUS));
     }
 
     double altitudeErrorM() {
@@ -134,22 +172,56 @@ final class PositionController {
     // ---------------------------------------------------------------- what to fly
 
     /**
-     * Flies a track to a point at its altitude: from where the last track's target point is when one is being flown
-     * (as AC_WPNav chains waypoints), else from where the copter is.
+     * Flies a straight 3-D track to a point: from where the last track's target point is when one is being flown
+     * (as AC_WPNav chains waypoints), else from the position controller's stopping point (where the copter is, when
+     * it hovers); the altitude target rides on the track's target point.
      *
      * @param fast whether the point is passed at speed, counting as reached when the target gets there; else the
      *             copter stops there
      */
     void flyTo(double eastM, double northM, double upM, boolean fast) {
-        double fromEast = tracking ? track.targetEastM() : east;
-        double fromNorth = tracking ? track.targetNorthM() : north;
-        track.start(fromEast, fromNorth, eastM, northM, fast, velEast, velNorth, params.si(CopterParam.WPNAV_SPEED));
-        tracking = true;
+        LocalPoint from = horizontal == Horizontal.TRACK
+                ? new LocalPoint(track.targetEastM(), track.targetNorthM(), track.targetUpM()) : stoppingPoint();
+        track.start(from, new LocalPoint(eastM, northM, upM), fast, velEast, velNorth, velUp,
+                params.si(CopterParam.WPNAV_SPEED));
+        horizontal = Horizontal.TRACK;
         lastAskedVelocity = null; // 3.5 freezes the feed-forward across a new destination
         stop = null;
-        steerToPoint = false;
-        targetUp = upM;
+        targetUp = from.upM();
         vertical = Vertical.ALTITUDE;
+    }
+
+    /** Climbs or descends to an altitude over the point where the copter is (a take-off). */
+    void climbHere(double upM) {
+        holdPoint(east, north, params.stopDecelMps2());
+        holdAltitude(upM);
+    }
+
+    /**
+     * Follows a velocity (east, north, up; GUIDED's velocity controller, 3.5's update_vel_controller_xyz): a position
+     * target starts where the copter is and moves at a velocity that starts at the copter's and ramps toward the
+     * commanded one at WPNAV_ACCEL horizontally and PILOT_ACCEL_Z vertically; the copter follows that velocity, plus
+     * a pull toward the position target (at most 2 m/s horizontally, PILOT_VELZ_MAX vertically), horizontally with
+     * SITL's lag ({@link #VELOCITY_LAG_S}). A new command while following only changes the commanded velocity; a
+     * command of zero stops the copter and holds the position target where it ends up. The heading stays as it was.
+     */
+    void flyVelocity(double eastMps, double northMps, double upMps) {
+        if (horizontal != Horizontal.VELOCITY) {
+            horizontal = Horizontal.VELOCITY;
+            stop = null;
+            vertical = Vertical.VELOCITY;
+            laggedOnce[0] = laggedTwice[0] = velEast;
+            laggedOnce[1] = laggedTwice[1] = velNorth;
+            targetEast = east;
+            targetNorth = north;
+            targetUp = up;
+            desiredEastMps = velEast;
+            desiredNorthMps = velNorth;
+            desiredUpMps = velUp;
+        }
+        commandedEastMps = eastMps;
+        commandedNorthMps = northMps;
+        commandedUpMps = upMps;
     }
 
     /** Stops at the track's destination instead of passing it (a hold time or the end of the mission follows). */
@@ -159,20 +231,13 @@ final class PositionController {
 
     /** Holds the point where the copter would stop from its current velocity at the given deceleration. */
     void holdStoppingPoint(double decelMps2) {
-        double speed = Math.hypot(velEast, velNorth);
-        double k = speed / (2 * decelMps2);
-        tracking = false;
-        stop = null;
-        steerToPoint = true;
-        targetEast = east + velEast * k;
-        targetNorth = north + velNorth * k;
-        holdDecelMps2 = decelMps2;
+        double k = Math.hypot(velEast, velNorth) / (2 * decelMps2);
+        holdPoint(east + velEast * k, north + velNorth * k, decelMps2);
     }
 
     /** No horizontal target (STABILIZE, ALT_HOLD): the velocity decays at the given deceleration. */
     void releaseHorizontal(double decelMps2) {
-        tracking = false;
-        steerToPoint = false;
+        horizontal = Horizontal.RELEASED;
         holdDecelMps2 = decelMps2;
     }
 
@@ -182,7 +247,10 @@ final class PositionController {
      */
     void startStop(StopController kind, long nowNanos) {
         stop = kind;
-        tracking = false;
+        // what is left to fly should the stop end without a new mode setting up its own (FlightModes.setMode)
+        if (horizontal != Horizontal.POINT) {
+            horizontal = Horizontal.RELEASED;
+        }
         stopStartNanos = nowNanos + STOP_LATENCY_NANOS;
         double speed = Math.hypot(velEast, velNorth);
         double k = kind.coasts() && speed > kind.coastSpeedMps() ? kind.coastSpeedMps() / speed : 1;
@@ -217,9 +285,14 @@ final class PositionController {
         vertical = Vertical.PILOT;
     }
 
-    /** Whether an armed copter on the ground is asked to lift off. */
+    /**
+     * Whether an armed copter on the ground is asked to lift off: a track whose destination is up in the air (its
+     * target point then climbs along the line from the ground), an altitude above the ground, the pilot's stick; a
+     * followed velocity never lifts off (3.5's velocity controller idles on the ground until a take-off).
+     */
     boolean wantsLiftOff(double pilotClimbMps) {
-        return (vertical == Vertical.ALTITUDE && targetUp > LIFT_OFF_TARGET_M)
+        double goalUp = horizontal == Horizontal.TRACK ? track.destination().upM() : targetUp;
+        return (vertical == Vertical.ALTITUDE && goalUp > LIFT_OFF_TARGET_M)
                 || (vertical == Vertical.PILOT && pilotClimbMps > 0);
     }
 
@@ -248,7 +321,8 @@ final class PositionController {
         east += (velEast + drift[0]) * dt;
         north += (velNorth + drift[1]) * dt;
         up += velUp * dt;
-        if (Math.hypot(velEast, velNorth) > HEADING_FROM_TRACK_MPS) {
+        // a followed velocity does not turn the nose (SITL kept its heading flying north, then west, in GUIDED)
+        if (horizontal != Horizontal.VELOCITY && Math.hypot(velEast, velNorth) > HEADING_FROM_TRACK_MPS) {
             headingDeg = (Math.toDegrees(Math.atan2(velEast, velNorth)) + 360) % 360;
         }
         if (up <= 0 && velUp <= 0) {
@@ -260,21 +334,56 @@ final class PositionController {
         return false;
     }
 
+    private LocalPoint here() {
+        return new LocalPoint(east, north, up);
+    }
+
+    /**
+     * 3.5's stopping point as a new leg sees it (AC_PosControl's, at the waypoint limits AC_WPNav has just set):
+     * ahead along the velocity by the square-root controller's stopping distance at WPNAV_ACCEL, no further than the
+     * horizontal leash, and up or down by the one at WPNAV_ACCEL_Z, within 3 m up and 2 m down. SITL, resuming AUTO
+     * while climbing at 2.4 m/s, rose 2.4 m more before descending along the leg.
+     */
+    private LocalPoint stoppingPoint() {
+        WaypointTrack.Limits limits = wpnav();
+        double speed = Math.hypot(velEast, velNorth);
+        double ahead = speed < 1e-9 ? 0
+                : Math.min(limits.leashXyM(), WaypointTrack.stoppingDistanceM(speed, limits.accelMps2())) / speed;
+        double rise = Math.copySign(WaypointTrack.stoppingDistanceM(Math.abs(velUp), limits.accelZMps2()), velUp);
+        return new LocalPoint(east + velEast * ahead, north + velNorth * ahead,
+                up + Math.max(-STOPPING_DOWN_MAX_M, Math.min(STOPPING_UP_MAX_M, rise)));
+    }
+
+    private void holdPoint(double eastM, double northM, double decelMps2) {
+        horizontal = Horizontal.POINT;
+        stop = null;
+        targetEast = eastM;
+        targetNorth = northM;
+        holdDecelMps2 = decelMps2;
+    }
+
+    private WaypointTrack.Limits wpnav() {
+        return new WaypointTrack.Limits(params.si(CopterParam.WPNAV_SPEED), params.si(CopterParam.WPNAV_ACCEL),
+                params.si(CopterParam.WPNAV_SPEED_UP), params.si(CopterParam.WPNAV_SPEED_DN),
+                params.si(CopterParam.WPNAV_ACCEL_Z));
+    }
+
     private void steerHorizontally(double dt, long nowNanos) {
         if (stop != null) {
             steerStop(dt, nowNanos);
             return;
         }
-        if (tracking) {
-            steerTrack(dt);
-            return;
+        switch (horizontal) {
+            case TRACK -> steerTrack(dt);
+            case VELOCITY -> steerVelocity(dt);
+            case POINT -> steerToPoint(dt);
+            case RELEASED -> applyHorizontal(0, 0, 0, params.si(CopterParam.WPNAV_ACCEL), holdDecelMps2, dt);
         }
+    }
+
+    private void steerToPoint(double dt) {
         double accel = params.si(CopterParam.WPNAV_ACCEL);
         double decel = holdDecelMps2;
-        if (!steerToPoint) {
-            applyHorizontal(0, 0, 0, accel, decel, dt);
-            return;
-        }
         double de = targetEast - east;
         double dn = targetNorth - north;
         double d = Math.hypot(de, dn);
@@ -287,26 +396,55 @@ final class PositionController {
     }
 
     /**
-     * On a track: the target point moves on, the square-root controller asks for a velocity toward it (its distance
-     * capped at the leash, as AC_PosControl does) and the airframe follows that velocity as SITL's does.
+     * On a track: the target point moves on, the square-root controller asks for a velocity toward it horizontally
+     * (its distance capped at the leash, as AC_PosControl does) and the airframe follows that velocity as SITL's
+     * does; the altitude target is the target point's.
      */
     private void steerTrack(double dt) {
-        double speedMps = params.si(CopterParam.WPNAV_SPEED);
-        double accelMps2 = params.si(CopterParam.WPNAV_ACCEL);
-        track.advance(east, north, velEast, velNorth, dt, speedMps, accelMps2);
+        WaypointTrack.Limits limits = wpnav();
+        track.advance(here(), velEast, velNorth, velUp, dt, limits);
+        targetUp = track.targetUpM();
         double de = track.targetEastM() - east;
         double dn = track.targetNorthM() - north;
         double d = Math.hypot(de, dn);
-        double asked = d < 1e-9 ? 0 : WaypointTrack.sqrtControllerMps(Math.min(d, WaypointTrack.leashM(speedMps,
-                accelMps2)), accelMps2);
+        double asked = d < 1e-9 ? 0
+                : WaypointTrack.sqrtControllerMps(Math.min(d, limits.leashXyM()), limits.accelMps2());
         double[] askedVelocity = d < 1e-9 ? new double[] {0, 0} : new double[] {asked * de / d, asked * dn / d};
         double[] last = lastAskedVelocity == null ? askedVelocity : lastAskedVelocity;
-        double gapGainPerS = TRACK_GAP_CLOSING_MPS2 / speedMps;
+        double gapGainPerS = TRACK_GAP_CLOSING_MPS2 / limits.speedMps();
         double[] accel = limit(TRACK_FEED_FORWARD * (askedVelocity[0] - last[0]) / dt
                         + gapGainPerS * (askedVelocity[0] - velEast),
                 TRACK_FEED_FORWARD * (askedVelocity[1] - last[1]) / dt
                         + gapGainPerS * (askedVelocity[1] - velNorth), MAX_LEAN_ACCEL_MPS2);
         lastAskedVelocity = askedVelocity;
+        velEast += accel[0] * dt;
+        velNorth += accel[1] * dt;
+    }
+
+    /**
+     * Following a velocity: the velocity the position target moves at ramps toward the commanded one at WPNAV_ACCEL
+     * (3.5's guided velocity limits), the target moves on (no further than the leash from the copter, as
+     * AC_PosControl keeps it), and the airframe follows that velocity plus the pull toward the target through its
+     * lags.
+     */
+    private void steerVelocity(double dt) {
+        double accelMps2 = params.si(CopterParam.WPNAV_ACCEL);
+        double[] ramp = limit(commandedEastMps - desiredEastMps, commandedNorthMps - desiredNorthMps, accelMps2 * dt);
+        desiredEastMps += ramp[0];
+        desiredNorthMps += ramp[1];
+        double[] error = limit(targetEast + desiredEastMps * dt - east, targetNorth + desiredNorthMps * dt - north,
+                WaypointTrack.leashM(params.si(CopterParam.WPNAV_SPEED), accelMps2));
+        targetEast = east + error[0];
+        targetNorth = north + error[1];
+        double[] pull = limit(VELOCITY_PULL_PER_S * error[0], VELOCITY_PULL_PER_S * error[1], VELOCITY_PULL_MAX_MPS);
+        double k = dt / VELOCITY_LAG_S;
+        double[] asked = {desiredEastMps + pull[0], desiredNorthMps + pull[1]};
+        for (int axis = 0; axis < 2; axis++) {
+            laggedOnce[axis] += (asked[axis] - laggedOnce[axis]) * k;
+            laggedTwice[axis] += (laggedOnce[axis] - laggedTwice[axis]) * k;
+        }
+        double[] accel = limit((laggedTwice[0] - velEast) / VELOCITY_LAG_S,
+                (laggedTwice[1] - velNorth) / VELOCITY_LAG_S, MAX_LEAN_ACCEL_MPS2);
         velEast += accel[0] * dt;
         velNorth += accel[1] * dt;
     }
@@ -376,10 +514,17 @@ final class PositionController {
         switch (vertical) {
             case ALTITUDE -> {
                 accel = params.si(CopterParam.WPNAV_ACCEL_Z);
-                double err = targetUp - up;
-                double rate = Math.min(POS_KP * Math.abs(err), Math.sqrt(2 * accel * Math.abs(err)));
                 wanted = Math.max(-params.si(CopterParam.WPNAV_SPEED_DN),
-                        Math.min(params.si(CopterParam.WPNAV_SPEED_UP), Math.copySign(rate, err)));
+                        Math.min(params.si(CopterParam.WPNAV_SPEED_UP), climbToward(targetUp - up, accel)));
+            }
+            case VELOCITY -> {
+                // 3.5 limits the pull toward the altitude target, not the commanded climb rate (SITL climbed at
+                // 3.9 m/s when asked for 4)
+                accel = params.si(CopterParam.PILOT_ACCEL_Z);
+                desiredUpMps += Math.max(-accel * dt, Math.min(accel * dt, commandedUpMps - desiredUpMps));
+                targetUp += desiredUpMps * dt;
+                double pullMax = params.si(CopterParam.PILOT_VELZ_MAX);
+                wanted = desiredUpMps + Math.max(-pullMax, Math.min(pullMax, climbToward(targetUp - up, accel)));
             }
             case DESCEND -> {
                 accel = params.si(CopterParam.PILOT_ACCEL_Z);
@@ -395,5 +540,11 @@ final class PositionController {
             }
         }
         velUp += Math.max(-accel * dt, Math.min(accel * dt, wanted - velUp));
+    }
+
+    /** The climb rate toward an altitude {@code errorM} above (negative: below), which can stop there at accel. */
+    private static double climbToward(double errorM, double accelMps2) {
+        double e = Math.abs(errorM);
+        return Math.copySign(Math.min(POS_KP * e, Math.sqrt(2 * accelMps2 * e)), errorM);
     }
 }

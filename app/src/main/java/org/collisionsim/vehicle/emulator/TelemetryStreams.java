@@ -17,6 +17,8 @@ import org.collisionsim.api.GeoPoint;
  * What the copter sends unasked (GCS_MAVLink's stream sending in 3.5): a HEARTBEAT every second from boot, and the
  * requested streams ({@link StreamRates}) with the messages 3.5 puts in each: EXTENDED_STATUS = SYS_STATUS +
  * MISSION_CURRENT, POSITION = GLOBAL_POSITION_INT, EXTRA1 = ATTITUDE, EXTRA2 = VFR_HUD, EXTRA3 = EKF_STATUS_REPORT.
+ * GLOBAL_POSITION_INT.vz is positive while climbing as 3.5.7 sends it, or positive down as the MAVLink spec says
+ * (newer firmware); VFR_HUD.climb is positive up in both.
  */
 final class TelemetryStreams {
 
@@ -41,11 +43,13 @@ final class TelemetryStreams {
     private final MissionServer mission;
     private final Outbox outbox;
     private final GpsNoise gps;
+    /** +1 when GLOBAL_POSITION_INT.vz is positive up (3.5.7), -1 when positive down (the spec). */
+    private final int vzPerUp;
     private final StreamRates rates = new StreamRates();
     private long nextHeartbeatNanos;
 
     TelemetryStreams(long bootNanos, EkfWarmUp ekf, LocalFrame frame, PositionController position, FlightModes modes,
-                     MissionServer mission, Outbox outbox, GpsNoise gps) {
+                     MissionServer mission, Outbox outbox, GpsNoise gps, boolean vzPositiveUp) {
         this.bootNanos = bootNanos;
         this.ekf = ekf;
         this.frame = frame;
@@ -54,6 +58,7 @@ final class TelemetryStreams {
         this.mission = mission;
         this.outbox = outbox;
         this.gps = gps;
+        this.vzPerUp = vzPositiveUp ? 1 : -1;
         this.nextHeartbeatNanos = bootNanos;
     }
 
@@ -125,7 +130,7 @@ final class TelemetryStreams {
                 .lon((int) Math.round(p.lonDeg() * 1e7)).alt((int) Math.round(p.altM() * 1000))
                 .relativeAlt((int) Math.round(position.upM() * 1000))
                 .vx((int) Math.round(position.velNorthMps() * 100)).vy((int) Math.round(position.velEastMps() * 100))
-                .vz((int) Math.round(-position.velUpMps() * 100)).hdg(hdg).build();
+                .vz((int) Math.round(vzPerUp * position.velUpMps() * 100)).hdg(hdg).build();
     }
 
     private long bootMillis(long nowNanos) {

@@ -11,6 +11,7 @@ import io.dronefleet.mavlink.common.MissionSetCurrent;
 import io.dronefleet.mavlink.common.ParamSet;
 import io.dronefleet.mavlink.common.RequestDataStream;
 import io.dronefleet.mavlink.common.SetMode;
+import io.dronefleet.mavlink.common.SetPositionTargetLocalNed;
 import io.dronefleet.mavlink.util.EnumValue;
 import java.util.ArrayList;
 import java.util.List;
@@ -25,8 +26,13 @@ final class CopterHarness {
 
     static final GeoPoint HOME = new GeoPoint(39.48002291664762, -0.349832986208919, 10);
 
+    /** SET_POSITION_TARGET type_mask "use vx, vy, vz only" (0x0DC7). */
+    static final int VELOCITY_ONLY = 0x0DC7;
+
     final ManualClock clock = new ManualClock();
     final EmulatedCopter copter;
+    /** Metres east and north of this copter's home. */
+    final LocalFrame frame;
     /** Everything the copter sent, oldest first. */
     final List<Object> received = new ArrayList<>();
 
@@ -44,6 +50,7 @@ final class CopterHarness {
 
     CopterHarness(GeoPoint home, EmulatorOptions options, WindGusts wind) {
         copter = new EmulatedCopter(home, 90, options, clock.nanos(), wind);
+        frame = LocalFrame.around(home);
         received.addAll(copter.drainOutgoing());
     }
 
@@ -78,6 +85,30 @@ final class CopterHarness {
 
     DroneState state() {
         return copter.snapshot();
+    }
+
+    double northM() {
+        return frame.northM(state().position().latDeg());
+    }
+
+    double eastM() {
+        return frame.eastM(state().position().lonDeg());
+    }
+
+    double climbMps() {
+        return -state().velocityDownMps();
+    }
+
+    /** A point north and east of home, its altitude above home (as the relative-frame mission items take it). */
+    GeoPoint at(double northM, double eastM, double altM) {
+        return frame.toGeo(eastM, northM, 0).withAltM(altM);
+    }
+
+    /** SET_POSITION_TARGET_LOCAL_NED with a velocity only (north-east-down in the local frames); the answer. */
+    List<Object> velocity(MavFrame f, double vx, double vy, double vz) {
+        return send(SetPositionTargetLocalNed.builder().targetSystem(1).targetComponent(1)
+                .coordinateFrame(EnumValue.of(f)).typeMask(EnumValue.create(VELOCITY_ONLY)).vx((float) vx)
+                .vy((float) vy).vz((float) vz).build());
     }
 
     <T> List<T> receivedOf(Class<T> type) {

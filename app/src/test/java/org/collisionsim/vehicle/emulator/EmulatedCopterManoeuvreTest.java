@@ -22,21 +22,18 @@ import org.junit.jupiter.params.provider.CsvSource;
  */
 class EmulatedCopterManoeuvreTest {
 
-    private static final double METRES_PER_DEG_LAT = Math.toRadians(6_371_000);
-
     /** Flies the manoeuvres on one emulated copter; positions are metres north/east of home. */
     private static final class Flight {
         final CopterHarness h = new CopterHarness(CopterHarness.HOME, EmulatorOptions.arduCopter357());
-        final double metresPerDegLon = METRES_PER_DEG_LAT * Math.cos(Math.toRadians(CopterHarness.HOME.latDeg()));
         boolean override;
         double lastOverrideS = -1;
 
         double north() {
-            return (h.state().position().latDeg() - CopterHarness.HOME.latDeg()) * METRES_PER_DEG_LAT;
+            return h.northM();
         }
 
         double east() {
-            return (h.state().position().lonDeg() - CopterHarness.HOME.lonDeg()) * metresPerDegLon;
+            return h.eastM();
         }
 
         double speed() {
@@ -63,10 +60,10 @@ class EmulatedCopterManoeuvreTest {
         }
 
         void guidedGoTo(double north, double east, double altM) {
+            GeoPoint p = h.at(north, east, altM);
             h.send(MissionItem.builder().targetSystem(1).targetComponent(1).seq(0)
                     .frame(MavFrame.MAV_FRAME_GLOBAL_RELATIVE_ALT).command(MavCmd.MAV_CMD_NAV_WAYPOINT).current(2)
-                    .x((float) (CopterHarness.HOME.latDeg() + north / METRES_PER_DEG_LAT))
-                    .y((float) (CopterHarness.HOME.lonDeg() + east / metresPerDegLon)).z((float) altM).build());
+                    .x((float) p.latDeg()).y((float) p.lonDeg()).z((float) altM).build());
         }
     }
 
@@ -81,8 +78,7 @@ class EmulatedCopterManoeuvreTest {
         h.readyAndTakeOff(altM);
         f.until(() -> h.state().relativeAltM() >= altM - 0.1, 30);
         f.until(() -> false, 2);
-        GeoPoint far = new GeoPoint(CopterHarness.HOME.latDeg() + 3000 / METRES_PER_DEG_LAT,
-                CopterHarness.HOME.lonDeg(), altM);
+        GeoPoint far = h.at(3000, 0, altM);
         h.upload(List.of(CopterHarness.waypoint(0, CopterHarness.HOME), CopterHarness.waypoint(1, far)));
         h.command(MavCmd.MAV_CMD_DO_CHANGE_SPEED, 1, speedMps, 0);
         h.setCurrent(1);

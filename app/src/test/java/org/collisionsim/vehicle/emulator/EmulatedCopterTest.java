@@ -341,6 +341,26 @@ class EmulatedCopterTest {
     }
 
     @Test
+    void autoResumedOnTheGroundLiftsOffAlongTheLegToTheWaypoint() {
+        // a copter that sank to the ground in LOITER without throttle (lost overrides) and is sent back to AUTO
+        // before it disarms; not measured on SITL: 3.5's waypoint controller runs on the ground too, its target
+        // climbing along the leg from where the copter stands
+        CopterHarness h = new CopterHarness();
+        h.readyAndTakeOff(5);
+        h.upload(List.of(CopterHarness.waypoint(0, CopterHarness.HOME), CopterHarness.waypoint(1, NORTH_200)));
+        h.setMode(CopterMode.AUTO);
+        h.advanceSeconds(10);
+        h.setMode(CopterMode.LOITER);
+        assertThat(h.advanceUntil(() -> h.copter.onGround(), 20)).isPositive();
+        h.advanceSeconds(3);
+        h.setMode(CopterMode.AUTO);
+        h.advanceSeconds(30);
+        assertThat(h.state().armed()).isTrue();
+        assertThat(h.state().relativeAltM()).as("climbing along the leg to 20 m").isGreaterThan(5);
+        assertThat(h.northM()).isGreaterThan(100);
+    }
+
+    @Test
     void missionEndWithoutLandHoldsPosition() {
         CopterHarness h = new CopterHarness();
         h.readyAndTakeOff(20);

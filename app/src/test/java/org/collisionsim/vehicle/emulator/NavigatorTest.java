@@ -1,6 +1,7 @@
 package org.collisionsim.vehicle.emulator;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.data.Percentage.withPercentage;
 
 import io.dronefleet.mavlink.common.MavCmd;
 import io.dronefleet.mavlink.common.MissionCount;
@@ -15,8 +16,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The navigator flying a mission on the real position controller and mission server (no firmware modes around
- * them): fast waypoints reached a leash ahead and corners cut as 3.5's AC_WPNav does, hold times, DO_ items run on
- * the way, MISSION_CURRENT and MISSION_ITEM_REACHED as SITL sends them.
+ * them): fast waypoints reached a leash ahead and corners cut as 3.5's AC_WPNav does, steep legs flown along the
+ * 3-D line, hold times, DO_ items run on the way, MISSION_CURRENT and MISSION_ITEM_REACHED as SITL sends them.
  */
 class NavigatorTest {
 
@@ -34,8 +35,12 @@ class NavigatorTest {
     private long now;
 
     private MissionItem waypoint(int seq, double northM, double eastM, float holdS) {
-        GeoPoint p = frame.toGeo(eastM, northM, 20);
-        return CopterHarness.item(seq, MavCmd.MAV_CMD_NAV_WAYPOINT, p.latDeg(), p.lonDeg(), 20, holdS, 0);
+        return waypoint(seq, northM, eastM, 20, holdS);
+    }
+
+    private MissionItem waypoint(int seq, double northM, double eastM, double altM, float holdS) {
+        GeoPoint p = frame.toGeo(eastM, northM, altM);
+        return CopterHarness.item(seq, MavCmd.MAV_CMD_NAV_WAYPOINT, p.latDeg(), p.lonDeg(), altM, holdS, 0);
     }
 
     private void upload(List<MissionItem> items) {
@@ -46,9 +51,13 @@ class NavigatorTest {
         outbox.drain();
     }
 
-    /** Lifts off and starts the mission at item 1. */
+    /** Lifts off, climbs to the mission's 20 m as a take-off would, and starts the mission at item 1. */
     private void start() {
         ground.step(0, true, true, false, 0);
+        position.climbHere(20);
+        for (; Math.abs(position.upM() - 20) > 0.01 || Math.abs(position.velUpMps()) > 0.01; now += STEP_NANOS) {
+            position.step(STEP_NANOS / 1e9, now, 0);
+        }
         navigator.startMission(1, now);
         sent.addAll(outbox.drain());
     }
@@ -135,6 +144,39 @@ class NavigatorTest {
         }
         outbox.drain();
         return new double[] {closest, slowest};
+    }
+
+    /** Flies on until the given time after {@code now}; the horizontal and the vertical speed then. */
+    private double[] speedsAfter(double seconds) {
+        for (long end = now + (long) (seconds * 1e9); now < end; now += STEP_NANOS) {
+            position.step(STEP_NANOS / 1e9, now, 0);
+            navigator.progress(now);
+        }
+        sent.addAll(outbox.drain());
+        return new double[] {position.groundSpeedMps(), position.velUpMps()};
+    }
+
+    @Test
+    void aSteepLegIsFlownAlongTheLineAtTheVerticalLimitWithTheHorizontalSpeedScaledDown() {
+        // SITL 3.5.7 (docs/emulator-fidelity.md, "Orders in flight"), WPNAV_SPEED 5 m/s: 40 m up over 60 m, then
+        // 40 m down over 60 m; on each line AC_WPNav's speed is its vertical limit stretched to the slope (4.5 and
+        // 2.7 m/s along the line), the climb's lag behind the target taking a share of the leash
+        upload(List.of(waypoint(0, 0, 0, 0), waypoint(1, 60, 0, 60, 0), waypoint(2, 120, 0, 20, 0),
+                waypoint(3, 120, 200, 20, 0)));
+        start();
+        double[] climbing = speedsAfter(10);
+        // SITL: a steady 3.22 m/s horizontally, 2.1 m/s up (the line's 40/60 slope)
+        assertThat(climbing[0]).isCloseTo(3.22, withPercentage(10));
+        assertThat(climbing[1]).isCloseTo(2.1, withPercentage(10));
+        flyUntil(reached(1));
+        // SITL: fast, so reached with the copter still 5.8 m short horizontally and 3.7 m below
+        assertThat(60 - position.northM()).isBetween(4.0, 8.0);
+        assertThat(60 - position.upM()).isBetween(1.5, 5.0);
+        double[] descending = speedsAfter(15);
+        // SITL: a steady 1.95 m/s horizontally, 1.30 m/s down, within WPNAV_SPEED_DN's 1.5
+        assertThat(descending[0]).isCloseTo(1.95, withPercentage(10));
+        assertThat(-descending[1]).isCloseTo(1.30, withPercentage(10));
+        assertThat(position.upM() - (60 - 40 * (position.northM() - 60) / 60)).as("on the line").isBetween(-1.5, 1.5);
     }
 
     @Test
