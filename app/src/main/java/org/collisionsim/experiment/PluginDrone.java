@@ -121,6 +121,8 @@ final class PluginDrone implements DroneContext {
     private boolean ordersClosed;
     /** It gave an order: the drone may be out of its mission (stopped, aside, slower) when it fails. */
     private boolean ordered;
+    /** The protocol's last order took the drone out of its mission (stop, go-to, velocity) and none put it back. */
+    private boolean outOfMission;
     /** The horizontal speed its mission is flown at: planned, then what it last set. */
     private double missionSpeedMps;
     /** The manoeuvre whose arrival is awaited, null when none is: the next order ends it. */
@@ -419,14 +421,20 @@ final class PluginDrone implements DroneContext {
 
     @Override
     public CompletionStage<OrderOutcome> stop() {
-        return outcome(drone.action()::stop);
+        return outcome(() -> {
+            outOfMission = true;
+            return drone.action().stop();
+        });
     }
 
     @Override
     public CompletionStage<OrderOutcome> moveTo(GeoPoint target) {
         // A guided go-to is only obeyed in GUIDED; a stopped drone is in LOITER.
-        return outcome(() -> drone.action().setMode(CopterMode.GUIDED)
-                .thenCompose(r -> r.ok() ? drone.action().moveTo(target) : CompletableFuture.completedFuture(r)));
+        return outcome(() -> {
+            outOfMission = true;
+            return drone.action().setMode(CopterMode.GUIDED)
+                    .thenCompose(r -> r.ok() ? drone.action().moveTo(target) : CompletableFuture.completedFuture(r));
+        });
     }
 
     @Override
@@ -467,8 +475,6 @@ final class PluginDrone implements DroneContext {
                     CommandResult.DENIED), 0, () -> false);
         }
         GeoPoint towards = edited.get(current).position();
-        // in GUIDED for the engine's own climb, it is still on its mission: the new climb takes over
-        boolean inMission = s.mode() == CopterMode.AUTO || drone.action().climbing();
         CompletableFuture<CommandResult> back = new CompletableFuture<>();
         CompletionStage<OrderOutcome> accepted = outcome(() -> drone.mission().upload(edited).thenCompose(r -> {
             if (!r.ok()) {
@@ -476,7 +482,8 @@ final class PluginDrone implements DroneContext {
                 return CompletableFuture.completedFuture(r);
             }
             uploaded(edited);
-            if (!inMission) {
+            // the protocol's orders say, not the mode: in GUIDED for a climb, it is still on its mission
+            if (outOfMission) {
                 back.complete(CommandResult.OK); // it flies at the altitude once it resumes
                 return CompletableFuture.completedFuture(r);
             }
@@ -507,14 +514,20 @@ final class PluginDrone implements DroneContext {
         if (!Double.isFinite(northMps) || !Double.isFinite(eastMps) || !Double.isFinite(upMps)) {
             return refusedNow("velocity " + northMps + ", " + eastMps + ", " + upMps + " m/s");
         }
-        return outcome(() -> drone.action().setMode(CopterMode.GUIDED).thenCompose(r -> r.ok()
-                ? drone.action().holdVelocity(northMps, eastMps, upMps) : CompletableFuture.completedFuture(r)));
+        return outcome(() -> {
+            outOfMission = true;
+            return drone.action().setMode(CopterMode.GUIDED).thenCompose(r -> r.ok()
+                    ? drone.action().holdVelocity(northMps, eastMps, upMps) : CompletableFuture.completedFuture(r));
+        });
     }
 
     @Override
     public CompletionStage<OrderOutcome> resumeMission() {
         // AUTO refused: the drone keeps hovering under control, and the experiment's stall check ends the run
-        return outcome(drone.action()::resumeMission);
+        return outcome(() -> {
+            outOfMission = false;
+            return drone.action().resumeMission();
+        });
     }
 
     @Override

@@ -123,11 +123,14 @@ public final class Action {
     }
 
     public CompletableFuture<CommandResult> setCurrentWaypoint(int seq) {
-        return submit(new ReplyOrder("current waypoint " + seq, l -> MissionSetCurrent.builder()
-                .targetSystem(l.targetSystem())
-                .targetComponent(l.targetComponent())
-                .seq(seq)
-                .build(),
+        return submit(new ReplyOrder("current waypoint " + seq, l -> {
+            telemetry.currentOrdered(seq);
+            return MissionSetCurrent.builder()
+                    .targetSystem(l.targetSystem())
+                    .targetComponent(l.targetComponent())
+                    .seq(seq)
+                    .build();
+        },
                 m -> m instanceof MissionCurrent mc && mc.seq() == seq ? CommandResult.OK : null));
     }
 
@@ -187,11 +190,6 @@ public final class Action {
             return r;
         });
         return c;
-    }
-
-    /** Whether a climb within the mission is under way: the drone is in GUIDED for it, still on its mission. */
-    public boolean climbing() {
-        return climb != null;
     }
 
     /**

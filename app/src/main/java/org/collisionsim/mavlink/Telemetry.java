@@ -16,7 +16,8 @@ import org.collisionsim.api.GeoPoint;
 /**
  * One drone's telemetry folded into a {@link DroneState} snapshot (HEARTBEAT, GLOBAL_POSITION_INT, EKF_STATUS_REPORT,
  * MISSION_CURRENT, MISSION_ITEM_REACHED, STATUSTEXT), told to its listeners as it changes; and the vehicle's own
- * clock (time_boot_ms) against the run's.
+ * clock (time_boot_ms) against the run's. A waypoint is reached when MISSION_ITEM_REACHED says so, or when AUTO
+ * moves MISSION_CURRENT on to the next item by itself: ArduCopter sends the report once, and a lossy link loses it.
  */
 public final class Telemetry {
 
@@ -36,6 +37,8 @@ public final class Telemetry {
     private double vehicleClockRate = Double.NaN;
     private long vehicleBootMs = -1;
     private long positionReports;
+    /** The item a MISSION_SET_CURRENT asked for until MISSION_CURRENT shows it, else -1. */
+    private int orderedCurrent = -1;
     /** The previous position report's altitude above home and vehicle time, for the vertical speed. */
     private long altBootMs = -1;
     private int altMm;
@@ -86,6 +89,14 @@ public final class Telemetry {
         listeners.add(listener);
     }
 
+    /**
+     * A MISSION_SET_CURRENT to {@code seq} was ordered: MISSION_CURRENT moving on to it is that order, not the
+     * previous item reached.
+     */
+    void currentOrdered(int seq) {
+        orderedCurrent = seq;
+    }
+
     /** Folds one payload in; true when it was the drone's first HEARTBEAT (it is online from now on). */
     boolean handle(Object payload) {
         DroneState s = state;
@@ -123,9 +134,19 @@ public final class Telemetry {
                     s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), ready, s.currentWaypoint(),
                     s.lastReachedWaypoint(), s.positionNanos());
         } else if (payload instanceof MissionCurrent mc) {
+            int from = s.currentWaypoint();
+            // AUTO moved on to the next item by itself: the item was reached, even if its one report was lost
+            boolean reached = mc.seq() == from + 1 && from >= 1 && s.mode() == CopterMode.AUTO
+                    && mc.seq() != orderedCurrent && s.lastReachedWaypoint() < from;
+            if (mc.seq() == orderedCurrent) {
+                orderedCurrent = -1;
+            }
             next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
                     s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), s.gpsReady(), mc.seq(),
-                    s.lastReachedWaypoint(), s.positionNanos());
+                    reached ? from : s.lastReachedWaypoint(), s.positionNanos());
+            if (reached) {
+                notify(l -> l.onWaypointReached(from));
+            }
         } else if (payload instanceof MissionItemReached r) {
             next = new DroneState(s.position(), s.relativeAltM(), s.velocityNorthMps(), s.velocityEastMps(),
                     s.velocityDownMps(), s.headingDeg(), s.mode(), s.armed(), s.gpsReady(), s.currentWaypoint(),

@@ -39,4 +39,42 @@ class DronePositionTest {
         receive(GlobalPositionInt.builder().timeBootMs(20_000).lat(1).lon(1).build());
         assertThat(drone.telemetry().vehicleClockRate()).isEqualTo(0.5);
     }
+
+    @Test
+    void theVerticalSpeedIsTheAltitudesRateWhateverSignVzHas() {
+        // 3.5.7 sends vz positive up (docs/orders-notes.md): the climb is read from the altitude instead
+        receive(GlobalPositionInt.builder().timeBootMs(1_000).lat(1).lon(1).relativeAlt(10_000).vz((short) 250)
+                .build());
+        receive(GlobalPositionInt.builder().timeBootMs(1_200).lat(1).lon(1).relativeAlt(10_500).vz((short) 250)
+                .build());
+        assertThat(drone.state().velocityDownMps()).isEqualTo(-2.5);
+        receive(GlobalPositionInt.builder().timeBootMs(1_400).lat(1).lon(1).relativeAlt(10_300).vz((short) 250)
+                .build());
+        assertThat(drone.state().velocityDownMps()).isEqualTo(1.0);
+    }
+
+    @Test
+    void aWaypointIsReachedWhenAutoMovesOnEvenIfItsReportWasLost() {
+        java.util.List<Integer> reached = new java.util.ArrayList<>();
+        drone.telemetry().addListener(new DroneListener() {
+            @Override
+            public void onWaypointReached(int seq) {
+                reached.add(seq);
+            }
+        });
+        receive(io.dronefleet.mavlink.minimal.Heartbeat.builder()
+                .autopilot(io.dronefleet.mavlink.minimal.MavAutopilot.MAV_AUTOPILOT_ARDUPILOTMEGA)
+                .customMode(CopterMode.AUTO.customMode()).build());
+        receive(io.dronefleet.mavlink.common.MissionCurrent.builder().seq(1).build());
+        receive(io.dronefleet.mavlink.common.MissionItemReached.builder().seq(1).build());
+        receive(io.dronefleet.mavlink.common.MissionCurrent.builder().seq(2).build());
+        // item 2's MISSION_ITEM_REACHED is lost
+        receive(io.dronefleet.mavlink.common.MissionCurrent.builder().seq(3).build());
+        assertThat(reached).containsExactly(1, 2);
+        assertThat(drone.state().lastReachedWaypoint()).isEqualTo(2);
+        // a jump the controller ordered is no arrival
+        drone.telemetry().currentOrdered(4);
+        receive(io.dronefleet.mavlink.common.MissionCurrent.builder().seq(4).build());
+        assertThat(reached).containsExactly(1, 2);
+    }
 }
