@@ -21,4 +21,19 @@ public interface Manoeuvre {
      * TIMED_OUT when it is not there within the order's bound.
      */
     CompletionStage<OrderOutcome> arrived();
+
+    /** The manoeuvre of these two stages (for an engine, or a test's fake drone). */
+    static Manoeuvre of(CompletionStage<OrderOutcome> accepted, CompletionStage<OrderOutcome> arrived) {
+        return new Manoeuvre() {
+            @Override
+            public CompletionStage<OrderOutcome> accepted() {
+                return accepted;
+            }
+
+            @Override
+            public CompletionStage<OrderOutcome> arrived() {
+                return arrived;
+            }
+        };
+    }
 }

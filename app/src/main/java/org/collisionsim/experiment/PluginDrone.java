@@ -581,17 +581,7 @@ final class PluginDrone implements DroneContext {
                 }
             });
         });
-        return new Manoeuvre() {
-            @Override
-            public CompletionStage<OrderOutcome> accepted() {
-                return accepted;
-            }
-
-            @Override
-            public CompletionStage<OrderOutcome> arrived() {
-                return guarded(a.arrived);
-            }
-        };
+        return Manoeuvre.of(accepted, guarded(a.arrived));
     }
 
     private void endAwaited(String why) {

@@ -288,17 +288,7 @@ public final class FakeDrone implements DroneContext {
                 arrived.complete(new OrderOutcome(OrderOutcome.Status.REFUSED, "the order was not accepted: " + o));
             }
         });
-        return new Manoeuvre() {
-            @Override
-            public CompletionStage<OrderOutcome> accepted() {
-                return accepted;
-            }
-
-            @Override
-            public CompletionStage<OrderOutcome> arrived() {
-                return arrived;
-            }
-        };
+        return Manoeuvre.of(accepted, arrived);
     }
 
     /** How the following orders end (by default {@link OrderOutcome#DONE}). */

@@ -38,12 +38,7 @@ class VagrantSitlFlightTest {
 
     @Test
     void fliesTheFirstScenarioWithSitlAndMavproxyStartedOverSsh() throws Exception {
-        RealSitl.binaryOrSkip();
-        RealSitl.mavproxyOrSkip();
-        try (FakeVm vm = new FakeVm(tmp)) {
-            vm.behaviour = FakeVm.Behaviour.SITL;
-            vm.folder(1, "shutoff");
-            vm.folder(2, "shutoff");
+        try (FakeVm vm = twoSitlVms()) {
             RunResult result = new Runner().run(spec(vm, ProtocolCatalog.builtIn().find("none").configure(null)),
                     ExperimentListener.SILENT);
 
@@ -60,12 +55,7 @@ class VagrantSitlFlightTest {
     /** The 3-D and precise orders through the same path (MAVProxy between): the probe and bounds of SITL's test. */
     @Test
     void theOrdersProbeFliesThroughTheVmPathAsOnSitl() throws Exception {
-        RealSitl.binaryOrSkip();
-        RealSitl.mavproxyOrSkip();
-        try (FakeVm vm = new FakeVm(tmp)) {
-            vm.behaviour = FakeVm.Behaviour.SITL;
-            vm.folder(1, "shutoff");
-            vm.folder(2, "shutoff");
+        try (FakeVm vm = twoSitlVms()) {
             StringBuilder log = new StringBuilder();
             RunResult result = new Runner().run(spec(vm, OrdersProbe.configured()), new ExperimentListener() {
                 @Override
@@ -85,6 +75,17 @@ class VagrantSitlFlightTest {
             });
             OrdersProbe.assertMeasured(result, log);
         }
+    }
+
+    /** Two stopped VMs whose command runs the real SITL and MAVProxy; skipped without them. */
+    private FakeVm twoSitlVms() throws Exception {
+        RealSitl.binaryOrSkip();
+        RealSitl.mavproxyOrSkip();
+        FakeVm vm = new FakeVm(tmp);
+        vm.behaviour = FakeVm.Behaviour.SITL;
+        vm.folder(1, "shutoff");
+        vm.folder(2, "shutoff");
+        return vm;
     }
 
     private RunSpec spec(FakeVm vm, Protocol protocol) throws Exception {
