@@ -37,6 +37,7 @@ import org.collisionsim.mission.Scenario;
 import org.collisionsim.api.DroneStats;
 import org.collisionsim.report.CollisionRecord;
 import org.collisionsim.report.DroneResult;
+import org.collisionsim.api.ProtocolView;
 import org.collisionsim.report.ProtocolStates;
 import org.collisionsim.report.ReportPaths;
 import org.collisionsim.report.RunResult;
@@ -84,6 +85,7 @@ public final class Experiment {
     private final Fleet fleet = new Fleet();
     private final List<CollisionRecord> collisions = new ArrayList<>();
     private final ProtocolStates states = new ProtocolStates();
+    private final WaitGraph waits = new WaitGraph(STATE_SAMPLE.toNanos() / 1e9);
     /** Pairs already reported: a pair that stays close is one collision, not one per check. */
     private final Set<List<Integer>> collided = new HashSet<>();
     /** What went wrong without ending the run, in order: the results carry it (summary.json, summary.txt). */
@@ -248,12 +250,15 @@ public final class Experiment {
 
     private void sampleStates() {
         long now = clock.nanos();
+        List<WaitGraph.Sample> samples = new ArrayList<>();
         for (DroneNode r : fleet) {
             if (!r.landed()) {
-                String state = avoidance.view(r.id, now).state();
-                states.observe(r.id, now / 1e9, state);
+                ProtocolView view = avoidance.view(r.id, now);
+                states.observe(r.id, now / 1e9, view.state());
+                samples.add(new WaitGraph.Sample(r.id, avoidance.isHolding(r.id), view.avoidingId(), view.state()));
             }
         }
+        waits.sample(samples);
     }
 
     private void startAvoidance() throws RunAbort {
@@ -557,7 +562,8 @@ public final class Experiment {
                 outcome.label(), abortReason, testEnd, drones, reported,
                 metres(collisionCheck.minimumSeparation()), metres(collisionCheck.minimumHorizontalSeparation()),
                 metres(collisionCheck.minimumVerticalSeparation()),
-                avoidance.beaconStats(), configuration, warnings, loop.isPaced() ? loop.pacing() : null);
+                avoidance.beaconStats(), configuration, warnings, loop.isPaced() ? loop.pacing() : null,
+                waits.result());
     }
 
     private static double metres(Optional<CollisionCheck.Separation> s) {

@@ -206,6 +206,14 @@ public final class ReportWriter {
                 n.put("attempts", b.attempts()).put("delivered", b.delivered());
             }
         }
+        ObjectNode waits = root.putObject("waits");
+        waits.put("longestChain", r.waits().longestChain());
+        ArrayNode edges = waits.putArray("edges");
+        for (Waits.Edge e : r.waits().edges()) {
+            edges.addObject().put("drone", e.droneId()).put("waitsFor", e.forId()).put("s", e.seconds());
+        }
+        ObjectNode episodes = waits.putObject("riskEpisodes");
+        r.waits().riskEpisodes().forEach((id, n) -> episodes.put(Integer.toString(id), n));
         ObjectNode cfg = root.putObject("configuration");
         for (Map.Entry<String, String> e : r.configuration().entrySet()) {
             cfg.put(e.getKey(), e.getValue());
@@ -220,6 +228,21 @@ public final class ReportWriter {
             pacing.put("maxLagWallS", round(r.pacing().maxLagWallS()));
         }
         return root;
+    }
+
+    /** The waits of a summary.json; none in results written before they were recorded. */
+    private static Waits waits(JsonNode w) {
+        if (!w.isObject()) {
+            return Waits.NONE;
+        }
+        List<Waits.Edge> edges = new ArrayList<>();
+        for (JsonNode e : w.path("edges")) {
+            edges.add(new Waits.Edge(e.path("drone").asInt(), e.path("waitsFor").asInt(), e.path("s").asDouble()));
+        }
+        Map<Integer, Integer> episodes = new LinkedHashMap<>();
+        w.path("riskEpisodes").fields().forEachRemaining(e -> episodes.put(Integer.parseInt(e.getKey()),
+                e.getValue().asInt()));
+        return new Waits(edges, w.path("longestChain").asInt(), episodes);
     }
 
     /** Reads a summary.json back (without the tracks, which live in drone-&lt;id&gt;.csv). */
@@ -260,7 +283,7 @@ public final class ReportWriter {
                 number(r.path("minVerticalSeparationM")),
                 new BeaconStats(b.path("sent").asLong(), b.path("delivered").asLong(), b.path("lostByModel").asLong(),
                         b.path("malformed").asLong(), b.path("foreign").asLong(), channel(b)),
-                configuration, warnings, pacing);
+                configuration, warnings, pacing, waits(r.path("waits")));
     }
 
     private static ChannelReport channel(JsonNode beacons) {

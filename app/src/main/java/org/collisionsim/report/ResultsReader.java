@@ -76,7 +76,8 @@ public final class ResultsReader {
         }
         RunResult withTracks = new RunResult(r.scenario(), r.backend(), r.protocol(), r.speedup(), r.seed(),
                 r.outcome(), r.abortReason(), r.testDurationS(), drones, r.collisions(), r.minSeparationM(),
-                r.minHorizontalSeparationM(), r.minVerticalSeparationM(), r.beacons(), r.configuration(), r.warnings(), r.pacing());
+                r.minHorizontalSeparationM(), r.minVerticalSeparationM(), r.beacons(), r.configuration(), r.warnings(), r.pacing(),
+                r.waits());
         return new Folder(dir, withTracks, missions(dir.resolve("tracks.kml")), ProtocolStates.read(dir));
     }
 

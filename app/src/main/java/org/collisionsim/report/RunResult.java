@@ -23,12 +23,15 @@ import java.util.Map;
  * @param configuration  every value used, so the run can be repeated
  * @param warnings       what went wrong without ending the run (an event that threw, a slow vehicle), in order
  * @param pacing         how a paced run kept to its speed-up; null on virtual time
+ * @param waits          who waited for whom, the longest chain of waits, the risk episodes ({@link Waits#NONE} in
+ *                       older results)
  */
 public record RunResult(String scenario, String backend, String protocol, double speedup, long seed, String outcome,
                         String abortReason, double testDurationS, List<DroneResult> drones,
                         List<CollisionRecord> collisions, double minSeparationM, double minHorizontalSeparationM,
                         double minVerticalSeparationM, BeaconStats beacons,
-                        Map<String, String> configuration, List<String> warnings, EventLoop.Pacing pacing) {
+                        Map<String, String> configuration, List<String> warnings, EventLoop.Pacing pacing,
+                        Waits waits) {
 
     public RunResult {
         drones = List.copyOf(drones);

@@ -29,6 +29,11 @@ class AvoidanceFlightTest {
         assertThat(r.protocol()).isEqualTo("thesis");
         assertThat(r.collisions()).as(log::toString).isEmpty();
         assertThat(r.minSeparationM()).isGreaterThan(5.0);
+        // both stop first (the thesis' rule), then 1 moves aside and waits while 2 passes: a chain of two
+        assertThat(r.waits().edges()).extracting(w -> w.droneId() + "->" + w.forId()).containsExactly("1->2", "2->1");
+        assertThat(r.waits().edges().get(0).seconds()).isGreaterThan(10.0);
+        assertThat(r.waits().longestChain()).isEqualTo(2);
+        assertThat(r.waits().riskEpisodes()).containsEntry(1, 1).containsEntry(2, 1);
         DroneResult d1 = r.drones().get(0);
         DroneResult d2 = r.drones().get(1);
         assertThat(d1.landed()).isTrue();

@@ -18,7 +18,7 @@ class BatteryStatisticsTest {
                 new DroneResult(2, 10, flight2, true, 2, Map.of("NORMAL", flight2), 0, emergency2, List.of()));
         List<CollisionRecord> collisions = collided ? List.of(CollisionRecord.of(1, 2, 80, minSepM, 0)) : List.of();
         return new RunResult("2-head-on", "emulated", protocol, 20, seed, outcome, null, 200, drones, collisions,
-                minSepM, minSepM, Double.NaN, BeaconStats.NONE, Map.of(), List.of(), null);
+                minSepM, minSepM, Double.NaN, BeaconStats.NONE, Map.of(), List.of(), null, Waits.NONE);
     }
 
     /** Seeds 1..4: drone 1's Δt 10, 20, 30, 40 s; seed 3 aborted without avoidance (no Δt); seed 4 collided. */
@@ -93,7 +93,7 @@ class BatteryStatisticsTest {
         drones.set(0, new DroneResult(1, 10, 300, true, 2, one.stateTimesS(), 0, false, List.of(), Map.of(),
                 "protocol x threw java.lang.IllegalStateException in timer; it no longer runs on this drone", 0));
         failed = new RunResult("2-head-on", "emulated", "on", 20, 6, failed.outcome(), null, 300, drones, List.of(),
-                9, 9, Double.NaN, BeaconStats.NONE, Map.of(), List.of(), null);
+                9, 9, Double.NaN, BeaconStats.NONE, Map.of(), List.of(), null, Waits.NONE);
         pairs.add(new BatteryStatistics.SeedPair(6, failed, run("off", 6, "completed", 180, 185, false, 6, false)));
 
         BatteryStatistics.Scenario s = BatteryStatistics.of("2-head-on", pairs);

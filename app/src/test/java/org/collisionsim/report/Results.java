@@ -40,6 +40,6 @@ final class Results {
         double duration = drones.stream().mapToDouble(DroneResult::flightTimeS).max().orElse(0);
         return new RunResult("1-perpendicular", "emulated", protocol, 30, 7, outcome, abortReason, duration, drones,
                 collisions, minSeparationM, minHorizontalSeparationM, minVerticalSeparationM, protocol.equals("on") ? new BeaconStats(100, 98, 1, 1, 2, ChannelReport.NONE)
-                        : BeaconStats.NONE, config, List.of(), null);
+                        : BeaconStats.NONE, config, List.of(), null, Waits.NONE);
     }
 }
