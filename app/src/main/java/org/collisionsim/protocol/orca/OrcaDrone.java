@@ -48,6 +48,7 @@ final class OrcaDrone implements DroneProtocol {
     private long feasibleSinceNanos = -1;
     private boolean orderPending;
     private Orca.Vec lastOrdered;
+    private long lastOrderNanos;
     private int nearestId = -1;
 
     private long engagements;
@@ -144,6 +145,7 @@ final class OrcaDrone implements DroneProtocol {
         double maxSpeed = s.maxSpeedMps() > 0 ? s.maxSpeedMps() : Math.max(drone.plannedSpeedMps(), 0.1);
         Orca.Vec preferred = preferred(own, position, velocity, maxSpeed);
 
+        Orca.Vec current = flown(velocity);
         List<Orca.HalfPlane> planes = new ArrayList<>();
         double nearest = Double.POSITIVE_INFINITY;
         nearestId = -1;
@@ -160,7 +162,7 @@ final class OrcaDrone implements DroneProtocol {
                 nearest = distance;
                 nearestId = b.droneId();
             }
-            planes.add(Orca.halfPlane(relative, velocity, v, 2 * s.radiusM(), s.timeHorizonS(),
+            planes.add(Orca.halfPlane(relative, current, v, 2 * s.radiusM(), s.timeHorizonS(),
                     s.period().toNanos() / 1e9, SHARE));
         }
         if (!planes.isEmpty() && (Double.isNaN(minNeighbourDistanceM) || nearest < minNeighbourDistanceM)) {
@@ -199,6 +201,17 @@ final class OrcaDrone implements DroneProtocol {
         }
     }
 
+    /**
+     * The velocity it flies as ORCA counts it: the paper's agents fly the velocity they chose, so while it avoids, the
+     * one it was ordered (the measured one lags an order by seconds, and half-planes built on it would chase the
+     * lag); its measured velocity otherwise. Its beacons carry the measured velocity: beaconing the ordered one
+     * instead was measured worse (drones that stood still while their neighbours counted them at speed: deadlocks
+     * and collisions in missions/multi, docs/protocols.md).
+     */
+    private Orca.Vec flown(Orca.Vec measured) {
+        return AVOIDING.equals(state) && lastOrdered != null ? lastOrdered : measured;
+    }
+
     /** Towards the current waypoint at the planned speed (slower in the last second); its own velocity without one. */
     private Orca.Vec preferred(OwnState own, Orca.Vec position, Orca.Vec velocity, double maxSpeed) {
         UtmPoint target = null;
@@ -216,11 +229,13 @@ final class OrcaDrone implements DroneProtocol {
     }
 
     private void order(Orca.Vec v) {
-        if (orderPending) {
-            return; // the next period sends what is wanted then
+        long now = drone.nowNanos();
+        if (orderPending || lastOrdered != null && now - lastOrderNanos < s.orderInterval().toNanos()) {
+            return; // a later period sends what is wanted then
         }
         orderPending = true;
         lastOrdered = v;
+        lastOrderNanos = now;
         velocityOrders++;
         drone.setVelocity(v.y(), v.x(), 0).thenAccept(outcome -> {
             orderPending = false;

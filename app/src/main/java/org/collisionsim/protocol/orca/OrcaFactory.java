@@ -36,6 +36,8 @@ public final class OrcaFactory implements ProtocolFactory {
                     "The drone leaves its mission when ORCA's velocity differs from the preferred one by more"),
             Parameter.number("orca.reorderMps", Parameter.Type.DECIMAL, "m/s", "0.2", 0, 100,
                     "A new velocity order only when ORCA's velocity changed by more than this"),
+            Parameter.number("orca.orderIntervalMs", Parameter.Type.MILLIS, "ms", "0", 0, 60_000,
+                    "At least this long between two velocity orders of one avoidance"),
             Parameter.number("orca.releaseS", Parameter.Type.DECIMAL, "s", "2", 0, 600,
                     "The drone resumes its mission once its preferred velocity was feasible this long"));
 
@@ -60,7 +62,7 @@ public final class OrcaFactory implements ProtocolFactory {
         ParameterValues v = Parameters.load(file, PARAMETERS);
         OrcaSettings s = new OrcaSettings(v.millis("orca.beaconPeriodMs"), v.millis("orca.periodMs"),
                 v.decimal("orca.neighbourRangeM"), v.decimal("orca.timeHorizonS"), v.decimal("orca.radiusM"),
-                v.decimal("orca.maxSpeedMps"), v.decimal("orca.engageMps"), v.decimal("orca.reorderMps"),
+                v.decimal("orca.maxSpeedMps"), v.decimal("orca.engageMps"), v.decimal("orca.reorderMps"), v.millis("orca.orderIntervalMs"),
                 v.decimal("orca.releaseS"));
         return new ConfiguredProtocol(NAME, v.asMap(), true, drone -> new OrcaDrone(drone, s));
     }
