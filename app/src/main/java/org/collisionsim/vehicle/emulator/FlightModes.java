@@ -146,6 +146,9 @@ final class FlightModes implements MissionServer.Autopilot, PositionTargets.Guid
      */
     private boolean setMode(long customMode, long nowNanos) {
         FlightMode m = FlightMode.of(customMode).orElse(null);
+        if (m != null && m == mode) {
+            return true; // 3.5's set_mode returns at once for the mode it is in: nothing is entered again
+        }
         if (m != null && m.needsPosition() && !ekf.ready(nowNanos)) {
             return false;
         }

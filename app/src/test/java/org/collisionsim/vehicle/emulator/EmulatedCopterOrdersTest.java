@@ -213,6 +213,19 @@ class EmulatedCopterOrdersTest {
     }
 
     @Test
+    void guidedAskedForAgainInGuidedChangesNothingTheVelocityFlownGoesOn() {
+        CopterHarness h = hoveringAt20m();
+        // SITL 3.5.7 (2026-12-20, 1 Hz vx = 8 from a hover, then SET_MODE GUIDED four times 0.5 s apart with the
+        // velocity kept): ACKed each time, 8.5 m/s before, 8.4, 8.3, 8.3, 8.2 m/s during: 3.5's set_mode returns at once
+        // for the mode it is in, nothing is entered again. So a GUIDED asked for alone keeps the velocity target too.
+        orders(h, every(1, 8), 7.5, () -> h.velocity(MavFrame.MAV_FRAME_LOCAL_NED, 8, 0, 0));
+        double before = h.state().velocityNorthMps();
+        List<Sample> s = orders(h, every(0.5, 3), 2, () -> h.setMode(CopterMode.GUIDED));
+        assertThat(before).isGreaterThan(7.0);
+        assertThat(s).allSatisfy(x -> assertThat(x.velNorthMps()).isGreaterThan(7.0));
+    }
+
+    @Test
     void aVelocityTargetFromCruiseRampsAtTheHorizontalAccelerationBeyondWpnavSpeedAndOvershoots() {
         CopterHarness h = flyingTheFirstLeg();
         uploadHigherThenRestartLegOne(h);
