@@ -17,6 +17,7 @@ import org.jfree.chart.plot.PlotOrientation;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.chart.ui.Layer;
+import org.jfree.data.category.DefaultCategoryDataset;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
 
@@ -32,6 +33,7 @@ public final class RunPlots {
     public static final String DISTANCE_PNG = "distance.png";
     public static final String SPEED_PNG = "speed.png";
     public static final String DELIVERY_PNG = "delivery.png";
+    public static final String WAITS_PNG = "waits.png";
     public static final int WIDTH_PX = 900;
     public static final int HEIGHT_PX = 500;
 
@@ -94,9 +96,23 @@ public final class RunPlots {
         return chart;
     }
 
+    /** Who waited for whom, for how long: one bar per pair, in the order first seen ({@link Waits}). */
+    public JFreeChart waits(RunResult r) {
+        DefaultCategoryDataset data = new DefaultCategoryDataset();
+        for (Waits.Edge e : r.waits().edges()) {
+            data.addValue(e.seconds(), "waited", "drone " + e.droneId() + " for drone " + e.forId());
+        }
+        JFreeChart chart = ChartFactory.createBarChart("Waits — " + r.scenario() + ", longest chain "
+                + r.waits().longestChain() + " drones, " + r.waits().totalRiskEpisodes() + " risk episodes", null,
+                "seconds held out of its mission for that drone", data, PlotOrientation.HORIZONTAL, false, true, false);
+        chart.getCategoryPlot().setBackgroundPaint(Color.WHITE);
+        chart.getCategoryPlot().setRangeGridlinePaint(Color.LIGHT_GRAY);
+        return chart;
+    }
+
     /**
-     * plots/distance.png and plots/speed.png in {@code outDir}, and plots/delivery.png over a shared channel, each
-     * through a temporary file.
+     * plots/distance.png and plots/speed.png in {@code outDir}, plots/delivery.png over a shared channel, and
+     * plots/waits.png when a drone waited for another, each through a temporary file.
      */
     public void write(RunResult r, Path outDir) throws IOException {
         Path dir = outDir.resolve(DIR);
@@ -104,6 +120,9 @@ public final class RunPlots {
         writePng(speed(r), dir.resolve(SPEED_PNG));
         if (!r.beacons().channel().byDistance().isEmpty()) {
             writePng(delivery(r), dir.resolve(DELIVERY_PNG));
+        }
+        if (!r.waits().edges().isEmpty()) {
+            writePng(waits(r), dir.resolve(WAITS_PNG));
         }
     }
 

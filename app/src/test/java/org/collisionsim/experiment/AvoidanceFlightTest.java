@@ -34,6 +34,7 @@ class AvoidanceFlightTest {
         assertThat(r.waits().edges().get(0).seconds()).isGreaterThan(10.0);
         assertThat(r.waits().longestChain()).isEqualTo(2);
         assertThat(r.waits().riskEpisodes()).containsEntry(1, 1).containsEntry(2, 1);
+        assertThat(temp.resolve("with").resolve("plots").resolve("waits.png")).isNotEmptyFile();
         DroneResult d1 = r.drones().get(0);
         DroneResult d2 = r.drones().get(1);
         assertThat(d1.landed()).isTrue();
