@@ -84,7 +84,7 @@ final class DroneNode implements DroneListener {
                 track.add(new Report(now, drone.telemetry().vehicleBootMs(), s));
             }
             if (testRunning) {
-                GeoPoint p = s.position().withAltM(s.relativeAltM());
+                GeoPoint p = s.relativePosition();
                 if (progressPoint == null || Geodesy.distance3dM(p, progressPoint) >= PROGRESS_M) {
                     progressPoint = p;
                     progressed(now);

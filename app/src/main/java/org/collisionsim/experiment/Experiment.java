@@ -231,7 +231,7 @@ public final class Experiment {
         List<DroneSnapshot> drones = new ArrayList<>();
         for (DroneNode r : fleet.stream().toList()) {
             DroneState s = r.drone.state();
-            GeoPoint p = s.hasPosition() ? s.position().withAltM(s.relativeAltM()) : null;
+            GeoPoint p = s.hasPosition() ? s.relativePosition() : null;
             drones.add(new DroneSnapshot(r.id, p, s.groundSpeedMps(), -s.velocityDownMps(), s.headingDeg(),
                     s.mode().name(), s.armed(), s.currentWaypoint(), r.lastMissionSeq + 2, r.waypointsReached(),
                     r.landed(), avoidance.view(r.id, now)));
@@ -419,7 +419,7 @@ public final class Experiment {
         for (DroneNode r : fleet) {
             DroneState s = r.drone.state();
             if (s.hasPosition() && !r.landed()) {
-                positions.put(r.id, utm.toUtm(s.position().withAltM(s.relativeAltM())));
+                positions.put(r.id, utm.toUtm(s.relativePosition()));
             }
         }
         List<CollisionCheck.Collision> found = collisionCheck.check(positions, clock.nanos());

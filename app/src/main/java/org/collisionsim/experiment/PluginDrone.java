@@ -305,7 +305,7 @@ final class PluginDrone implements DroneContext {
     static Supplier<UtmPoint> position(Drone drone, Utm utm) {
         return () -> {
             DroneState s = drone.state();
-            return s.hasPosition() ? utm.toUtm(s.position().withAltM(s.relativeAltM())) : null;
+            return s.hasPosition() ? utm.toUtm(s.relativePosition()) : null;
         };
     }
 
@@ -371,7 +371,7 @@ final class PluginDrone implements DroneContext {
     @Override
     public OwnState state() {
         DroneState s = drone.state();
-        GeoPoint p = s.hasPosition() ? s.position().withAltM(s.relativeAltM()) : null;
+        GeoPoint p = s.hasPosition() ? s.relativePosition() : null;
         return new OwnState(s.positionNanos(), p, p == null ? null : utm.toUtm(p), s.groundSpeedMps(),
                 -s.velocityDownMps(), s.headingDeg(), s.mode().name(), s.armed(), s.currentWaypoint());
     }
@@ -441,13 +441,13 @@ final class PluginDrone implements DroneContext {
     public Manoeuvre flyTo(GeoPoint target) {
         DroneState s = drone.state();
         double distanceM = s.hasPosition()
-                ? Geodesy.distance3dM(s.position().withAltM(s.relativeAltM()), target) : 0;
+                ? Geodesy.distance3dM(s.relativePosition(), target) : 0;
         CompletionStage<OrderOutcome> accepted = moveTo(target);
         return awaitArrival("fly to " + target, accepted, CompletableFuture.completedFuture(CommandResult.OK),
                 secondsToNanos(ARRIVAL_BASE_S + distanceM * FLY_S_PER_M), () -> {
                     DroneState now = drone.state();
                     return now.hasPosition()
-                            && Geodesy.distance3dM(now.position().withAltM(now.relativeAltM()), target)
+                            && Geodesy.distance3dM(now.relativePosition(), target)
                             <= ARRIVED_WITHIN_M
                             && now.groundSpeedMps() < SETTLED_MPS && Math.abs(now.velocityDownMps()) < SETTLED_MPS;
                 });
@@ -471,8 +471,7 @@ final class PluginDrone implements DroneContext {
             String why = !Double.isFinite(altitudeM) || altitudeM <= 0 ? "altitude " + altitudeM + " m"
                     : "no waypoint left in the mission from item " + current;
             CompletionStage<OrderOutcome> no = refusedNow(why);
-            return awaitArrival("altitude " + altitudeM + " m", no, CompletableFuture.completedFuture(
-                    CommandResult.DENIED), 0, () -> false);
+            return Manoeuvre.of(no, no); // nothing was sent: nothing to await, nothing superseded
         }
         GeoPoint towards = edited.get(current).position();
         CompletableFuture<CommandResult> back = new CompletableFuture<>();

@@ -57,8 +57,8 @@ public final class Action {
     private boolean landing;
     /** Orders submitted so far: a held velocity or climb ends with the next order given after it. */
     private long submitted;
-    /** The velocity repeated while held (north, east, up m/s), null when none is. */
-    private double[] heldVelocity;
+    /** The velocity repeated while held, null when none is. */
+    private Velocity heldVelocity;
     private long lastVelocityNanos;
     /** The climb under way within the mission, null when none is. */
     private Climb climb;
@@ -161,7 +161,7 @@ public final class Action {
         long mine = submitted + 1; // what submitted will be once this is queued
         return submit(ReplyOrder.unanswered("velocity", l -> {
             // only if no order was given after it, once it goes out
-            heldVelocity = submitted == mine ? new double[] {northMps, eastMps, upMps} : null;
+            heldVelocity = submitted == mine ? new Velocity(northMps, eastMps, upMps) : null;
             lastVelocityNanos = clock.nanos();
             return velocity(northMps, eastMps, upMps);
         }));
@@ -190,6 +190,9 @@ public final class Action {
             return r;
         });
         return c;
+    }
+
+    private record Velocity(double northMps, double eastMps, double upMps) {
     }
 
     /**
@@ -321,7 +324,7 @@ public final class Action {
         }
         if (heldVelocity != null && nowNanos - lastVelocityNanos >= VELOCITY_PERIOD_NANOS) {
             lastVelocityNanos = nowNanos;
-            link.send(velocity(heldVelocity[0], heldVelocity[1], heldVelocity[2]));
+            link.send(velocity(heldVelocity.northMps(), heldVelocity.eastMps(), heldVelocity.upMps()));
         }
         if (climb != null && nowNanos - climb.aimedNanos >= CLIMB_PERIOD_NANOS) {
             climb.aimedNanos = nowNanos;

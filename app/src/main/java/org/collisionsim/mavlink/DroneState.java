@@ -26,6 +26,11 @@ public record DroneState(GeoPoint position, double relativeAltM, double velocity
         return Math.hypot(velocityNorthMps, velocityEastMps);
     }
 
+    /** The position with its altitude above home, as protocols, the map and the collision check use it. */
+    public GeoPoint relativePosition() {
+        return position.withAltM(relativeAltM);
+    }
+
     public boolean hasPosition() {
         return positionNanos >= 0;
     }

@@ -68,15 +68,13 @@ public final class SummaryText {
         }
         Waits waits = r.waits();
         if (waits.totalRiskEpisodes() > 0 || !waits.edges().isEmpty()) {
-            StringBuilder edges = new StringBuilder();
-            waits.edges().forEach(e -> edges.append(String.format(Locale.ROOT, "%s%d for %d %.1f s",
-                    edges.length() == 0 ? "" : "; ", e.droneId(), e.forId(), e.seconds())));
-            StringBuilder episodes = new StringBuilder();
-            waits.riskEpisodes().forEach((id, n) -> episodes.append(episodes.length() == 0 ? "" : ", ").append(id)
-                    .append(": ").append(n));
+            String edges = waits.edges().stream().map(e -> String.format(Locale.ROOT, "%d for %d %.1f s", e.droneId(),
+                    e.forId(), e.seconds())).collect(Collectors.joining("; "));
+            String episodes = waits.riskEpisodes().entrySet().stream().map(e -> e.getKey() + ": " + e.getValue())
+                    .collect(Collectors.joining(", "));
             // held out of its mission while its protocol dealt with that drone
             sb.append(String.format(Locale.ROOT, "Waits: %s; longest chain %d drones; risk episodes %d (%s)%n",
-                    edges.length() == 0 ? "none" : edges, waits.longestChain(), waits.totalRiskEpisodes(), episodes));
+                    edges.isEmpty() ? "none" : edges, waits.longestChain(), waits.totalRiskEpisodes(), episodes));
         }
         BeaconStats b = r.beacons();
         if (b.sent() > 0) {
