@@ -1,5 +1,9 @@
 package org.collisionsim.avoidance;
 
+import org.collisionsim.link.AirtimeMeter;
+import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DeliveryTally;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.api.Datagram;
 
@@ -21,7 +25,8 @@ import java.util.random.RandomGenerator;
  *
  * <p>Made for a thousand drones at 5 Hz: receivers sit in a grid of cells as wide as the link's maximum range,
  * so only the 3 × 3 cells around the sender are looked at; the drones farther away are counted as lost without a
- * distance check. A frame's payload is shared by its receivers, so a decision allocates one small record. An inbox
+ * distance check (nor binned by distance in the {@link #report}). A frame's payload is shared by its receivers, so a
+ * decision allocates one small record. An inbox
  * no radio empties keeps only its newest {@link #INBOX_LIMIT} datagrams. Synchronized, though a run feeds and
  * empties it on its event loop's thread only.
  */
@@ -60,6 +65,10 @@ public final class BeaconExchange {
     private long malformed;
     private long overflowed;
     private long foreign;
+    /** Every frame sent, positioned or not: each was a possible reception for every drone with a fix then. */
+    private long broadcasts;
+    private final DeliveryTally tally = new DeliveryTally();
+    private final AirtimeMeter airtime = new AirtimeMeter();
 
     public BeaconExchange(LinkModel link, RandomGenerator rng) {
         this.link = link;
@@ -74,7 +83,9 @@ public final class BeaconExchange {
     /** Broadcasts one frame a drone sent at the simulated instant {@code nowNanos}. */
     public synchronized void receive(RadioFrame frame, long nowNanos) {
         beacons++;
+        airtime.frame(nowNanos, frame.payload().length, link.rateMbps());
         Node sender = node(frame.senderId());
+        sender.sent++;
         if (frame.positioned()) {
             place(sender, frame.x(), frame.y(), frame.z());
         }
@@ -83,25 +94,32 @@ public final class BeaconExchange {
             unicast(sender, frame, nowNanos);
             return;
         }
+        broadcasts++;
+        sender.ownBroadcasts++;
         decisions += others;
         if (!sender.positioned) {
             lostByModel += others; // no position yet: nobody can be judged in range
             return;
         }
         int arrived = 0;
+        int judged = 0;
         Datagram datagram = new Datagram(frame.senderId(), nowNanos, ByteBuffer.wrap(frame.payload()));
         if (Double.isInfinite(cellM)) {
             arrived = offer(everyone, sender, datagram);
+            judged = everyone.size - 1;
         } else {
             for (int dx = -1; dx <= 1; dx++) {
                 for (int dy = -1; dy <= 1; dy++) {
                     Cell c = cells.get(cellKey(sender.cx + dx, sender.cy + dy));
                     if (c != null) {
                         arrived += offer(c, sender, datagram);
+                        judged += c.size;
                     }
                 }
             }
+            judged--; // the sender's own cell holds the sender
         }
+        tally.beyondRange(others - judged);
         delivered += arrived;
         lostByModel += others - arrived;
     }
@@ -113,12 +131,14 @@ public final class BeaconExchange {
             return; // the addressee has not been on the air with a fix yet: nobody to judge
         }
         decisions++;
+        r.unicastsJudged++;
         if (!sender.positioned) {
             lostByModel++;
             return;
         }
         if (reaches(sender, r)) {
             enqueue(r, new Datagram(frame.senderId(), nowNanos, ByteBuffer.wrap(frame.payload())));
+            r.received++;
             delivered++;
         } else {
             lostByModel++;
@@ -172,6 +192,22 @@ public final class BeaconExchange {
         return new Stats(beacons, decisions, delivered, lostByModel, malformed, overflowed, foreign);
     }
 
+    /**
+     * What the per-beacon link did so far, drone by drone (ordered by id): a reception it did not deliver is lost
+     * by propagation, and arrives in the instant it was sent (latency 0).
+     */
+    public synchronized ChannelReport report() {
+        List<ChannelCounters> perDrone = new ArrayList<>();
+        byId.entrySet().stream().sorted(Map.Entry.comparingByKey()).forEach(e -> {
+            Node n = e.getValue();
+            long possible = n.positioned ? broadcasts - n.broadcastsAtFix - n.ownBroadcastsSinceFix() : 0;
+            possible += n.unicastsJudged;
+            perDrone.add(new ChannelCounters(e.getKey(), n.sent, n.received, possible - n.received, 0, 0));
+        });
+        return new ChannelReport(false, perDrone, tally.bins(), tally.beyondRange(), tally.latency(),
+                airtime.meanLoad(), airtime.peakLoad());
+    }
+
     private int offer(Cell cell, Node sender, Datagram datagram) {
         int arrived = 0;
         for (int i = 0; i < cell.size; i++) {
@@ -181,18 +217,25 @@ public final class BeaconExchange {
             }
             if (reaches(sender, r)) {
                 enqueue(r, datagram);
+                r.received++;
                 arrived++;
             }
         }
         return arrived;
     }
 
-    /** The link model's draw for one reception, on the 3D distance between the two. */
+    /** The link model's draw for one reception, on the 3D distance between the two, tallied by that distance. */
     private boolean reaches(Node sender, Node r) {
         double dx = r.x - sender.x;
         double dy = r.y - sender.y;
         double dz = r.z - sender.z;
-        return link.delivered(Math.sqrt(dx * dx + dy * dy + dz * dz), rng);
+        double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        int bin = tally.attempt(d);
+        boolean arrives = link.delivered(d, rng);
+        if (arrives) {
+            tally.delivered(bin, 0); // a per-beacon model delivers in the instant of sending
+        }
+        return arrives;
     }
 
     private void enqueue(Node r, Datagram datagram) {
@@ -222,6 +265,8 @@ public final class BeaconExchange {
         n.z = z;
         if (!n.positioned) {
             n.positioned = true;
+            n.broadcastsAtFix = broadcasts;
+            n.ownBroadcastsAtFix = n.ownBroadcasts;
             positionedCount++;
             if (Double.isInfinite(cellM)) {
                 everyone.add(n.slot);
@@ -262,9 +307,19 @@ public final class BeaconExchange {
         int cx = NO_CELL;
         int cy = NO_CELL;
         final ArrayDeque<Datagram> inbox = new ArrayDeque<>();
+        long sent;
+        long received;
+        long ownBroadcasts;
+        long broadcastsAtFix;
+        long ownBroadcastsAtFix;
+        long unicastsJudged;
 
         Node(int slot) {
             this.slot = slot;
+        }
+
+        long ownBroadcastsSinceFix() {
+            return ownBroadcasts - ownBroadcastsAtFix;
         }
     }
 

@@ -15,6 +15,7 @@ import java.util.function.Supplier;
 import org.collisionsim.avoidance.BeaconExchange;
 import org.collisionsim.avoidance.RadioFrame;
 import org.collisionsim.api.UtmPoint;
+import org.collisionsim.link.AirtimeMeter;
 import org.collisionsim.link.Channel;
 import org.collisionsim.link.ChannelCounters;
 import org.collisionsim.link.ChannelReport;
@@ -61,6 +62,7 @@ final class ChannelCarrier {
     /** Where each drone was placed last (null: no fix yet). */
     private UtmPoint[] placed;
     private final DeliveryTally tally = new DeliveryTally();
+    private final AirtimeMeter airtime = new AirtimeMeter();
     private long nextFrameId;
     private long placedNanos = -1;
     private int open;
@@ -116,6 +118,7 @@ final class ChannelCarrier {
             HandOff h = handOffs.poll();
             runTo(h.atNanos());
             tallyAttempts(h);
+            airtime.frame(h.atNanos(), h.sizeBytes(), link.rateMbps());
             channel.transmit(h.node(), h.frameId(), h.sizeBytes());
         }
         runTo(nowNanos);
@@ -174,7 +177,8 @@ final class ChannelCarrier {
         List<ChannelCounters> c = channel == null ? List.of() : open > 0 ? channel.counters() : lastCounters;
         List<ChannelCounters> perDrone = c.stream().map(n -> new ChannelCounters(droneIds.get(n.node()), n.sent(),
                 n.received(), n.lostByPropagation(), n.lostByCollision(), n.deferred())).toList();
-        return new ChannelReport(perDrone, tally.bins(), tally.meanLatencyMs(), tally.maxLatencyMs());
+        return new ChannelReport(true, perDrone, tally.bins(), 0, tally.latency(), airtime.meanLoad(),
+                airtime.peakLoad());
     }
 
     private void open() {

@@ -55,7 +55,7 @@ final class MemoryMedium implements RadioMedium {
 
     @Override
     public ChannelReport channelReport() {
-        return carrier == null ? ChannelReport.NONE : carrier.report();
+        return carrier == null ? exchange.report() : carrier.report();
     }
 
     private final class MemoryRadio implements DroneRadio {

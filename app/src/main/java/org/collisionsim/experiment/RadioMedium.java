@@ -33,8 +33,6 @@ interface RadioMedium {
     /** What the link model decided so far. */
     BeaconExchange.Stats stats();
 
-    /** What a {@link org.collisionsim.link.SharedChannel} did; {@link ChannelReport#NONE} for a per-beacon link. */
-    default ChannelReport channelReport() {
-        return ChannelReport.NONE;
-    }
+    /** What the radio did: per drone, by distance, latency and airtime, whatever the link model. */
+    ChannelReport channelReport();
 }

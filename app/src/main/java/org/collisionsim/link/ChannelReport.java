@@ -3,13 +3,17 @@ package org.collisionsim.link;
 import java.util.List;
 
 /**
- * What a shared channel did in a run: each drone's counters (its id as their node), delivery by distance, and the
- * latency of the receptions. {@link #NONE} for a per-beacon link model.
+ * What the radio did in a run, whatever the link model: each drone's counters (its id as their node), delivery
+ * by distance (and the receptions a per-beacon model never judged, beyond its range), the latency of the
+ * receptions and the channel's airtime load ({@link AirtimeMeter}). Only a {@code shared} channel (csma, ns3)
+ * loses frames to collisions and defers them; a per-beacon model loses every reception by propagation.
+ * {@link #NONE} when nothing was sent.
  */
-public record ChannelReport(List<ChannelCounters> perDrone, List<DistanceBin> byDistance, double meanLatencyMs,
-                            double maxLatencyMs) {
+public record ChannelReport(boolean shared, List<ChannelCounters> perDrone, List<DistanceBin> byDistance,
+                            long beyondRange, Latency latency, double meanLoad, double peakLoad) {
 
-    public static final ChannelReport NONE = new ChannelReport(List.of(), List.of(), Double.NaN, Double.NaN);
+    public static final ChannelReport NONE =
+            new ChannelReport(false, List.of(), List.of(), 0, Latency.NONE, Double.NaN, Double.NaN);
 
     public ChannelReport {
         perDrone = List.copyOf(perDrone);

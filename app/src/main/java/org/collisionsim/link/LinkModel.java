@@ -18,6 +18,14 @@ public sealed interface LinkModel permits Unrestricted, FixedRange, Wifi80211a, 
      */
     double maxRangeM();
 
+    /**
+     * The 802.11a rate its frames go at, Mbit/s, for their airtime: broadcast frames go at the basic rate, as no
+     * acknowledgement tells the sender a faster one works.
+     */
+    default int rateMbps() {
+        return 6;
+    }
+
     /** The CLI form, as {@link LinkModels#parse} reads it. */
     String spec();
 

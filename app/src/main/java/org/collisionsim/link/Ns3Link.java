@@ -6,6 +6,8 @@ import java.nio.file.Path;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.collisionsim.api.InputException;
 
 /**
@@ -20,6 +22,7 @@ public record Ns3Link(Path file, Map<String, String> settings, Path binary) impl
 
     /** 2³² − 1: ns-3's seeds are 32-bit and must not be 0. */
     private static final long SEEDS = 0xffffffffL;
+    private static final Pattern RATE = Pattern.compile("OfdmRate(\\d+)Mbps");
 
     public Ns3Link {
         settings = Collections.unmodifiableMap(new LinkedHashMap<>(settings)); // in order: the same init line
@@ -46,6 +49,13 @@ public record Ns3Link(Path file, Map<String, String> settings, Path binary) impl
     public Channel open(int nodes, long seed) throws IOException {
         return Ns3Process.start(binary, settings, nodes, 1 + Long.remainderUnsigned(seed, SEEDS),
                 Long.divideUnsigned(seed, SEEDS));
+    }
+
+    /** The rate of the settings ({@code OfdmRate12Mbps} is 12; ns-3 has refused any other name at load). */
+    @Override
+    public int rateMbps() {
+        Matcher m = RATE.matcher(settings.get("rate"));
+        return m.lookingAt() ? Integer.parseInt(m.group(1)) : SharedChannel.super.rateMbps();
     }
 
     @Override

@@ -15,6 +15,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import org.collisionsim.link.ChannelCounters;
 import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.Latency;
 import org.collisionsim.link.DistanceBin;
 import java.util.Locale;
 import java.util.Map;
@@ -185,10 +186,21 @@ public final class ReportWriter {
         beacons.put("foreign", r.beacons().foreign());
         ChannelReport channel = r.beacons().channel();
         if (!channel.isEmpty()) {
-            beacons.put("lostByCollision", channel.lostByCollision());
-            beacons.put("deferred", channel.deferred());
-            putRounded(beacons, "meanLatencyMs", channel.meanLatencyMs());
-            putRounded(beacons, "maxLatencyMs", channel.maxLatencyMs());
+            beacons.put("sharedChannel", channel.shared());
+            if (channel.shared()) {
+                beacons.put("lostByCollision", channel.lostByCollision());
+                beacons.put("deferred", channel.deferred());
+            }
+            Latency l = channel.latency();
+            ObjectNode latency = beacons.putObject("latencyMs");
+            putRounded(latency, "mean", l.meanMs());
+            putRounded(latency, "p50", l.p50Ms());
+            putRounded(latency, "p90", l.p90Ms());
+            putRounded(latency, "p99", l.p99Ms());
+            putRounded(latency, "max", l.maxMs());
+            putRounded(beacons, "meanAirtimeLoad", channel.meanLoad());
+            putRounded(beacons, "peakAirtimeLoad", channel.peakLoad());
+            beacons.put("beyondRange", channel.beyondRange());
             ArrayNode perDrone = beacons.putArray("channel");
             for (ChannelCounters c : channel.perDrone()) {
                 perDrone.addObject().put("drone", c.node()).put("sent", c.sent()).put("received", c.received())
@@ -302,8 +314,16 @@ public final class ReportWriter {
                     b.path("toM").isNumber() ? b.path("toM").asDouble() : Double.POSITIVE_INFINITY,
                     b.path("attempts").asLong(), b.path("delivered").asLong()));
         }
-        return new ChannelReport(perDrone, byDistance, number(beacons.path("meanLatencyMs")),
-                number(beacons.path("maxLatencyMs")));
+        JsonNode l = beacons.path("latencyMs");
+        Latency latency = l.isObject() ? new Latency(number(l.path("mean")), number(l.path("p50")),
+                number(l.path("p90")), number(l.path("p99")), number(l.path("max")))
+                // results written before the percentiles: a shared channel's mean and maximum
+                : new Latency(number(beacons.path("meanLatencyMs")), Double.NaN, Double.NaN, Double.NaN,
+                        number(beacons.path("maxLatencyMs")));
+        // results written before per-beacon models had a report were all of shared channels
+        boolean shared = beacons.path("sharedChannel").asBoolean(!beacons.has("sharedChannel"));
+        return new ChannelReport(shared, perDrone, byDistance, beacons.path("beyondRange").asLong(), latency,
+                number(beacons.path("meanAirtimeLoad")), number(beacons.path("peakAirtimeLoad")));
     }
 
     /** A figure rounded to 3 decimals, or null when there is none (NaN). */

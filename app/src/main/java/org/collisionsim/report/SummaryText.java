@@ -3,6 +3,7 @@ package org.collisionsim.report;
 import java.util.Locale;
 import org.collisionsim.link.ChannelCounters;
 import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.Latency;
 import org.collisionsim.link.DistanceBin;
 import java.util.List;
 import java.util.Map;
@@ -85,13 +86,21 @@ public final class SummaryText {
         }
         ChannelReport channel = b.channel();
         if (!channel.isEmpty()) {
-            sb.append(String.format(Locale.ROOT, "Channel: %d receptions lost by collision, %d frames deferred, "
-                    + "latency %.3f ms mean, %.3f ms max%n", channel.lostByCollision(), channel.deferred(),
-                    channel.meanLatencyMs(), channel.maxLatencyMs()));
+            Latency l = channel.latency();
+            sb.append(String.format(Locale.ROOT, "Channel: airtime load %.1f %% mean, %.1f %% in the busiest second; "
+                    + "latency %s%n", 100 * channel.meanLoad(), 100 * channel.peakLoad(), channel.shared()
+                    ? String.format(Locale.ROOT, "%.3f ms mean, %.3f / %.3f / %.3f ms median / 90th / 99th "
+                    + "percentile, %.3f ms max", l.meanMs(), l.p50Ms(), l.p90Ms(), l.p99Ms(), l.maxMs())
+                    : "0 ms (a per-beacon model delivers in the instant of sending)"));
+            if (channel.shared()) {
+                sb.append(String.format(Locale.ROOT, "    %d receptions lost by collision, %d frames deferred%n",
+                        channel.lostByCollision(), channel.deferred()));
+            }
             for (ChannelCounters c : channel.perDrone()) {
-                sb.append(String.format(Locale.ROOT, "    drone %d: %d sent, %d received, %d lost by propagation, "
-                        + "%d by collision, %d deferred%n", c.node(), c.sent(), c.received(), c.lostByPropagation(),
-                        c.lostByCollision(), c.deferred()));
+                sb.append(String.format(Locale.ROOT, "    drone %d: %d sent, %d received, %d lost by propagation%s%n",
+                        c.node(), c.sent(), c.received(), c.lostByPropagation(), channel.shared()
+                        ? String.format(Locale.ROOT, ", %d by collision, %d deferred", c.lostByCollision(),
+                        c.deferred()) : ""));
             }
             sb.append("Delivery by distance:\n");
             for (DistanceBin d : channel.byDistance()) {
@@ -99,6 +108,10 @@ public final class SummaryText {
                         : String.format(Locale.ROOT, "%.0f - %.0f m", d.fromM(), d.toM());
                 sb.append(String.format(Locale.ROOT, "    %-14s %5.1f %% of %d%n", range + ":", 100 * d.ratio(),
                         d.attempts()));
+            }
+            if (channel.beyondRange() > 0) {
+                sb.append(String.format(Locale.ROOT, "    beyond the link's range: %d (not delivered)%n",
+                        channel.beyondRange()));
             }
         }
         if (!r.warnings().isEmpty()) {

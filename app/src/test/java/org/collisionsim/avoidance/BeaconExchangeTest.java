@@ -1,6 +1,9 @@
 package org.collisionsim.avoidance;
 
 import org.collisionsim.clock.ManualClock;
+import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DistanceBin;
 import org.collisionsim.link.FixedRange;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.Unrestricted;
@@ -48,6 +51,37 @@ class BeaconExchangeTest {
         assertThat(heard(ex.take(3))).containsExactly("1:1");
         assertThat(ex.take(99)).isEmpty();
         assertThat(ex.stats()).isEqualTo(new BeaconExchange.Stats(4, 0 + 1 + 2 + 2, 5, 0, 0, 0, 0));
+    }
+
+    /**
+     * The report a per-beacon model gets: each drone's receptions and losses add up to the exchange's counters,
+     * each possible reception is binned by its distance (the ones beyond the range are counted apart), and the
+     * latency is 0.
+     */
+    @Test
+    void theReportCountsEveryPossibleReceptionOnceAtItsReceiver() {
+        BeaconExchange ex = exchange(new FixedRange(100));
+        ex.receive(frame(1, 0, 0, 0), clock.nanos());      // nobody else has a fix: no possible reception
+        ex.receive(frame(2, 0, 60, 0), clock.nanos());     // 1 hears it at 60 m
+        ex.receive(frame(3, 0, 1000, 0), clock.nanos());   // 1 and 2 are beyond 100 m, in cells not looked at
+        ex.receive(frame(1, 1, 0, 0), clock.nanos());      // 2 hears it; 3 is beyond range
+        ex.receive(frame(3, 1, 130, 0), clock.nanos());    // 3 moved next to both: 2 at 70 m, 1 at 130 m (lost)
+
+        ChannelReport r = ex.report();
+        assertThat(r.shared()).isFalse();
+        assertThat(r.perDrone()).containsExactly(
+                new ChannelCounters(1, 2, 1, 2, 0, 0),
+                new ChannelCounters(2, 1, 2, 1, 0, 0),
+                new ChannelCounters(3, 2, 0, 1, 0, 0));
+        long received = r.perDrone().stream().mapToLong(ChannelCounters::received).sum();
+        long lost = r.perDrone().stream().mapToLong(ChannelCounters::lostByPropagation).sum();
+        assertThat(received).isEqualTo(ex.stats().delivered());
+        assertThat(lost).isEqualTo(ex.stats().lostByModel());
+        assertThat(received + lost).isEqualTo(ex.stats().decisions());
+        assertThat(r.byDistance()).containsExactly(new DistanceBin(50, 100, 3, 3), new DistanceBin(100, 150, 1, 0));
+        assertThat(r.beyondRange()).isEqualTo(3);
+        assertThat(r.latency().p99Ms()).isZero();
+        assertThat(r.meanLoad()).isPositive(); // five 4-byte frames within one second
     }
 
     /** A datagram to one drone: only its reception is judged, and only it keeps the datagram. */

@@ -51,7 +51,7 @@ class ChannelCarrierTest {
         assertThat(report.perDrone()).extracting(ChannelCounters::node).containsExactly(1, 2);
         // both directions were possible receptions 50 m apart; one happened, within the host's delay and the airtime
         assertThat(report.byDistance()).containsExactly(new DistanceBin(50, 100, 1, 1));
-        assertThat(report.meanLatencyMs()).isBetween(0.2, 1.3);
+        assertThat(report.latency().meanMs()).isBetween(0.2, 1.3);
         one.close();
         two.close();
         assertThat(medium.channelReport().perDrone().get(1).received()).isEqualTo(1); // kept after the channel closed

@@ -16,6 +16,10 @@ import javax.imageio.ImageIO;
 import javax.xml.parsers.DocumentBuilderFactory;
 import org.collisionsim.api.GeoPoint;
 import java.util.stream.Stream;
+import org.collisionsim.link.ChannelCounters;
+import org.collisionsim.link.ChannelReport;
+import org.collisionsim.link.DistanceBin;
+import org.collisionsim.link.Latency;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -204,5 +208,35 @@ class ReportWriterTest {
         assertThat(back.minSeparationM()).isEqualTo(3.988);
         assertThat(back.minHorizontalSeparationM()).isEqualTo(3.5);
         assertThat(back.minVerticalSeparationM()).isEqualTo(0.25);
+    }
+
+    /** Per-beacon and shared-channel reports read back as written; a summary.json from before the percentiles too. */
+    @Test
+    void theRadioReportReadsBackAsWritten() throws Exception {
+        for (boolean shared : new boolean[] {false, true}) {
+            ChannelReport channel = new ChannelReport(shared, List.of(new ChannelCounters(1, 10, 8, 1, shared ? 1 : 0,
+                    shared ? 3 : 0), new ChannelCounters(2, 9, 9, 1, 0, 0)),
+                    List.of(new DistanceBin(0, 50, 17, 17), new DistanceBin(1000, Double.POSITIVE_INFINITY, 2, 0)),
+                    shared ? 0 : 5, shared ? new Latency(1.1, 1.0, 2.0, 3.0, 4.5) : new Latency(0, 0, 0, 0, 0),
+                    0.125, 0.25);
+            RunResult r = twoDrones();
+            RunResult withRadio = new RunResult(r.scenario(), r.backend(), r.protocol(), r.speedup(), r.seed(),
+                    r.outcome(), r.abortReason(), r.testDurationS(), r.drones(), r.collisions(), r.minSeparationM(),
+                    r.minHorizontalSeparationM(), r.minVerticalSeparationM(), new BeaconStats(19, 17, 2, 0, 0, channel),
+                    r.configuration(), r.warnings(), r.pacing(), r.waits());
+            new ReportWriter().write(withRadio, out);
+            assertThat(new ReportWriter().read(out.resolve("summary.json")).beacons()).isEqualTo(withRadio.beacons());
+            String text = Files.readString(out.resolve("summary.txt"));
+            assertThat(text).contains("airtime load 12.5 % mean, 25.0 % in the busiest second")
+                    .contains(shared ? "1 receptions lost by collision, 3 frames deferred" : "beyond the link's range: 5");
+            assertThat(out.resolve("plots").resolve(RunPlots.DELIVERY_PNG)).isRegularFile();
+        }
+        String old = Files.readString(out.resolve("summary.json")).replaceFirst("\\\"sharedChannel\\\" : true,", "")
+                .replaceFirst("\\\"latencyMs\\\" : \\{[^}]*\\},", "\\\"meanLatencyMs\\\" : 1.1, \\\"maxLatencyMs\\\" : 4.5,");
+        assertThat(old).doesNotContain("sharedChannel").doesNotContain("p99");
+        Files.writeString(out.resolve("summary.json"), old);
+        ChannelReport back = new ReportWriter().read(out.resolve("summary.json")).beacons().channel();
+        assertThat(back.shared()).isTrue();
+        assertThat(back.latency()).isEqualTo(new Latency(1.1, Double.NaN, Double.NaN, Double.NaN, 4.5));
     }
 }
