@@ -46,7 +46,7 @@
          run them with -Dsurefire.excludedGroups= -Dgroups=vm (or soak). -->
     <surefire.excludedGroups>vm,soak</surefire.excludedGroups>
     <!-- The protocol API's own version (semantic versioning, checked against the last release: docs/protocols.md). -->
-    <api.version>1.1.0</api.version>
+    <api.version>1.2.0</api.version>
     <!-- The API's last release, which every build's API is checked against (.ci/api-baseline builds it). -->
     <api.baseline.version>1.0.0</api.baseline.version>
     <api.baseline.commit>c11276b2dd9852bf9cd97019fbaef4d876571dd0</api.baseline.commit>

@@ -18,14 +18,14 @@
     <dependency>
       <groupId>org.collisionsim</groupId>
       <artifactId>collisionsim-api</artifactId>
-      <version>1.1.0</version>
+      <version>1.2.0</version>
       <scope>provided</scope>
     </dependency>
     <!-- The unit tests run the protocol on the test kit's fake drones, without the simulator. -->
     <dependency>
       <groupId>org.collisionsim</groupId>
       <artifactId>collisionsim-testkit</artifactId>
-      <version>1.1.0</version>
+      <version>1.2.0</version>
       <scope>test</scope>
     </dependency>
     <dependency>

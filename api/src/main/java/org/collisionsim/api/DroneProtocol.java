@@ -1,5 +1,7 @@
 package org.collisionsim.api;
 
+import java.util.List;
+
 /**
  * The protocol on one drone. The engine calls every method inline on the run's event loop thread, one call at a
  * time for all drones (timers and order outcomes included), so an instance needs no locks of its own. A method
@@ -45,6 +47,18 @@ public interface DroneProtocol {
     /** What the desktop shows of the drone now: its state, the drone it deals with, what to draw. */
     default ProtocolView view(long nowNanos) {
         return ProtocolView.NONE;
+    }
+
+    /**
+     * Its state and the drone it deals with now, nothing to draw: what the engine samples five times a second
+     * for the results (protocol-states.csv, the waits), watched or not. By default {@link #view}'s without its
+     * overlays; a protocol whose overlays are costly to build (a band per neighbour's beacon) answers this alone.
+     *
+     * @since 1.2.0
+     */
+    default ProtocolView status(long nowNanos) {
+        ProtocolView v = view(nowNanos);
+        return v == null || v.overlays().isEmpty() ? v : new ProtocolView(v.state(), v.avoidingId(), List.of());
     }
 
     /**

@@ -56,6 +56,11 @@ public interface Avoidance extends AutoCloseable {
         return ProtocolView.NONE;
     }
 
+    /** A drone's protocol state and whom it deals with, nothing to draw: sampled for the results. */
+    default ProtocolView status(int droneId, long nowNanos) {
+        return ProtocolView.NONE;
+    }
+
     @Override
     void close();
 }

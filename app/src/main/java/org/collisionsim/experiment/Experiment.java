@@ -253,7 +253,7 @@ public final class Experiment {
         List<WaitGraph.Sample> samples = new ArrayList<>();
         for (DroneNode r : fleet) {
             if (!r.landed()) {
-                ProtocolView view = avoidance.view(r.id, now);
+                ProtocolView view = avoidance.status(r.id, now);
                 states.observe(r.id, now / 1e9, view.state());
                 samples.add(new WaitGraph.Sample(r.id, avoidance.isHolding(r.id), view.avoidingId(), view.state()));
             }

@@ -167,6 +167,12 @@ public final class PluginAvoidance implements Avoidance {
     }
 
     @Override
+    public ProtocolView status(int droneId, long nowNanos) {
+        PluginDrone p = on(droneId);
+        return p == null ? ProtocolView.NONE : p.status(nowNanos);
+    }
+
+    @Override
     public BeaconStats beaconStats() {
         if (medium == null) {
             return BeaconStats.NONE;

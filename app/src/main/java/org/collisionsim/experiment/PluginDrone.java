@@ -18,6 +18,7 @@ import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeoutException;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
+import java.util.function.Function;
 import java.util.function.Supplier;
 import java.util.random.RandomGenerator;
 import java.util.regex.Pattern;
@@ -229,19 +230,28 @@ final class PluginDrone implements DroneContext {
 
     /** What the protocol shows of the drone now; a view that throws (or is null) is shown empty, said once. */
     ProtocolView view(long nowNanos) {
-        return query("view", () -> {
+        return look("view", p -> p.view(nowNanos));
+    }
+
+    /** Its state and the drone it deals with, nothing to draw ({@link DroneProtocol#status}); as {@link #view}. */
+    ProtocolView status(long nowNanos) {
+        return look("status", p -> p.status(nowNanos));
+    }
+
+    private ProtocolView look(String what, Function<DroneProtocol, ProtocolView> ask) {
+        return query(what, () -> {
             DroneProtocol p = instance;
             if (p == null) {
                 return ProtocolView.NONE;
             }
             try {
-                ProtocolView v = p.view(nowNanos);
+                ProtocolView v = ask.apply(p);
                 return v == null || v.state() == null ? ProtocolView.NONE : v;
             } catch (RuntimeException | Error e) {
                 if (!viewThrew) {
                     viewThrew = true;
-                    log("protocol " + protocolName + " threw " + e + " in view; its view is shown empty when it "
-                            + "throws (said once), the protocol runs on");
+                    log("protocol " + protocolName + " threw " + e + " in " + what + "; its view is shown empty "
+                            + "when it throws (said once), the protocol runs on");
                 }
                 return ProtocolView.NONE;
             }

@@ -104,6 +104,16 @@ public final class ThesisDrone implements DroneProtocol, BeaconSource, Avoidance
         return new ProtocolView(detector.state().name(), detector.avoidingId(), overlays);
     }
 
+    /**
+     * The state without the bands: a hundred drones' views cost ten times their flight. It looks at the radio as
+     * {@link #view} does, so that a run's channel is advanced at the same instants, watched or not.
+     */
+    @Override
+    public ProtocolView status(long nowNanos) {
+        neighbours(nowNanos);
+        return new ProtocolView(detector.state().name(), detector.avoidingId(), List.of());
+    }
+
     private Overlay band(String label, TimedBeacon beacon) {
         UtmPoint zone = drone.mission().get(0).utm();
         List<GeoPoint> points = new ArrayList<>();
