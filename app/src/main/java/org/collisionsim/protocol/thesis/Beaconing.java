@@ -5,7 +5,10 @@ import java.time.Duration;
 import org.collisionsim.api.DroneContext;
 import org.collisionsim.api.Timer;
 
-/** Beaconing x (SPEC §2): every beacon period, broadcasts this drone's next beacon on its radio. */
+/**
+ * Beaconing x (SPEC §2): every beacon period, broadcasts this drone's next beacon on its radio, on the dot or a
+ * random 0 .. jitter later (drawn from the drone's seeded random numbers).
+ */
 public final class Beaconing implements AutoCloseable {
 
     private final DroneContext drone;
@@ -13,6 +16,7 @@ public final class Beaconing implements AutoCloseable {
     private final ByteBuffer buffer = ByteBuffer.allocate(BeaconCodec.MAX_BYTES);
     private long sent;
     private Timer task;
+    private boolean closed;
     private volatile TimedBeacon lastSent;
 
     private Beaconing(DroneContext drone, BeaconPlanner planner) {
@@ -20,14 +24,16 @@ public final class Beaconing implements AutoCloseable {
         this.planner = planner;
     }
 
-    public static Beaconing start(BeaconPlanner planner, DroneContext drone, Duration period) {
+    public static Beaconing start(BeaconPlanner planner, DroneContext drone, Duration period, Duration jitter) {
         Beaconing b = new Beaconing(drone, planner);
-        b.task = drone.every(period, b::sendOne);
+        long jitterNanos = jitter.toNanos();
+        b.task = drone.every(period, jitterNanos == 0 ? b::sendOne
+                : () -> drone.after(Duration.ofNanos(drone.random().nextLong(jitterNanos + 1)), b::sendOne));
         return b;
     }
 
     public static Beaconing start(BeaconPlanner planner, DroneContext drone, ProtocolConfig config) {
-        return start(planner, drone, config.beaconPeriod());
+        return start(planner, drone, config.beaconPeriod(), config.beaconJitter());
     }
 
     public long sent() {
@@ -40,6 +46,9 @@ public final class Beaconing implements AutoCloseable {
     }
 
     private void sendOne() {
+        if (closed) {
+            return; // a jittered beacon still pending when beaconing stopped
+        }
         long now = drone.nowNanos();
         Beacon beacon = planner.next(now);
         BeaconCodec.encode(beacon, buffer);
@@ -52,6 +61,7 @@ public final class Beaconing implements AutoCloseable {
 
     @Override
     public void close() {
+        closed = true;
         if (task != null) {
             task.cancel();
         }

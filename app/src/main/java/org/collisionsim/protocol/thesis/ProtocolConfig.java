@@ -8,6 +8,7 @@ import java.time.Duration;
  */
 public record ProtocolConfig(
         Duration beaconPeriod,
+        Duration beaconJitter,
         int beaconsPerRenewal,
         Duration beaconExpiration,
         Duration beaconHorizon,
@@ -30,7 +31,7 @@ public record ProtocolConfig(
 
     public static ProtocolConfig defaults() {
         return new ProtocolConfig(
-                Duration.ofMillis(200), 5, Duration.ofSeconds(10), Duration.ofSeconds(25), Duration.ofMillis(500),
+                Duration.ofMillis(200), Duration.ZERO, 5, Duration.ofSeconds(10), Duration.ofSeconds(25), Duration.ofMillis(500),
                 1.0, 50,
                 Duration.ofMillis(500), 5.0, 20.0,
                 20.0, 50.0, Duration.ofMillis(500), 90.0,

@@ -71,6 +71,7 @@ public final class ProtocolConfigLoader {
      */
     private static final List<Key> KEYS = List.of(
             millis("beacon.periodMs", 1, ProtocolConfig::beaconPeriod),
+            millis("beacon.jitterMs", 0, ProtocolConfig::beaconJitter),
             whole("beacon.perRenewal", 1, 1000, ProtocolConfig::beaconsPerRenewal),
             millis("beacon.expirationMs", 1, ProtocolConfig::beaconExpiration),
             millis("beacon.horizonMs", 0, ProtocolConfig::beaconHorizon),
@@ -170,6 +171,7 @@ public final class ProtocolConfigLoader {
     private static ProtocolConfig build(Map<String, Object> v) {
         return new ProtocolConfig(
                 (Duration) v.get("beacon.periodMs"),
+                (Duration) v.get("beacon.jitterMs"),
                 (Integer) v.get("beacon.perRenewal"),
                 (Duration) v.get("beacon.expirationMs"),
                 (Duration) v.get("beacon.horizonMs"),

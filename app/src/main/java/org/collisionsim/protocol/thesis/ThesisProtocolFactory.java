@@ -16,6 +16,8 @@ public final class ThesisProtocolFactory implements ProtocolFactory {
 
     private static final Map<String, String> DESCRIPTIONS = Map.ofEntries(
             Map.entry("beacon.periodMs", "Time between two beacons of one drone"),
+            Map.entry("beacon.jitterMs", "Each beacon sent up to this much later than its period says (uniform, "
+                    + "seeded): drones whose timers started together stop sending at the same instant"),
             Map.entry("beacon.perRenewal", "Beacons per recomputation of the predicted points"),
             Map.entry("beacon.expirationMs", "A received beacon older than this is dropped (t1)"),
             Map.entry("beacon.horizonMs", "How far into the future a beacon's predicted points reach"),

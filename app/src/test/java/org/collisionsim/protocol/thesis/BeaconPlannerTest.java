@@ -15,7 +15,7 @@ class BeaconPlannerTest {
     private static final double X0 = 725_000;
     private static final double Y0 = 4_373_000;
 
-    private static UtmPoint at(double x, double y, double alt) {
+    static UtmPoint at(double x, double y, double alt) {
         return new UtmPoint(X0 + x, Y0 + y, alt, 30, false);
     }
 
@@ -24,7 +24,7 @@ class BeaconPlannerTest {
     }
 
     /** A source whose values the test changes between beacons. */
-    private static final class FakeSource implements BeaconSource {
+    static final class FakeSource implements BeaconSource {
         OwnFix fix = new OwnFix(0, at(0, 0, 20), 10);
         ProtocolState state = ProtocolState.NORMAL;
         int avoiding = -1;
@@ -70,7 +70,7 @@ class BeaconPlannerTest {
     @Test
     void maxPointsCapsThePrediction() {
         ProtocolConfig c = ProtocolConfig.defaults();
-        ProtocolConfig few = new ProtocolConfig(c.beaconPeriod(), c.beaconsPerRenewal(),
+        ProtocolConfig few = new ProtocolConfig(c.beaconPeriod(), c.beaconJitter(), c.beaconsPerRenewal(),
                 c.beaconExpiration(), c.beaconHorizon(), c.hop(), c.minSpeedToPredictMps(), 7,
                 c.collisionCheckPeriod(), c.collisionDistanceM(), c.collisionAltitudeM(), c.riskDistanceM(),
                 c.riskAltitudeM(), c.riskTime(), c.maxDistanceToRiskM(), c.riskCheckPeriod(), c.safeDistanceM(),
