@@ -130,7 +130,7 @@ public final class BatteryWindow extends JFrame {
                 .row("Runs at once", jobs, null));
         form.add(new Form("Flight")
                 .row("Speed-up", speedup, new JLabel("× (SITL; the emulator flies on virtual time)"))
-                .row("Link model", link, new JLabel("unrestricted, fixed:R, 80211a"))
+                .row("Link model", link, new JLabel("unrestricted, fixed:R, 80211a, csma, ns3[:FILE]"))
                 .row("Minimum altitude", minAltitudeM, new JLabel("m"))
                 .row("Vehicles", vehicles, protocol));
 

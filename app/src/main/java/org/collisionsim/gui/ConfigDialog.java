@@ -52,7 +52,8 @@ final class ConfigDialog extends CheckedDialog<SettingsCheck.Checked, ConfigDial
     private final JTextField tileUrl;
     private final JCheckBox protocolOn = new JCheckBox("Use a collision avoidance protocol");
     private final JComboBox<String> protocolName = new JComboBox<>();
-    private final JComboBox<String> link = new JComboBox<>(new String[] {"unrestricted", "fixed", "80211a"});
+    private final JComboBox<String> link = new JComboBox<>(new String[] {"unrestricted", "fixed", "80211a", "csma",
+            "csma:logdistance", "ns3"});
     private final JTextField fixedRangeM;
     private final JTextField minAltitudeM;
     private final JTextField speedup;

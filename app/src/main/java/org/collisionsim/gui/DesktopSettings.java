@@ -21,7 +21,8 @@ import org.collisionsim.protocol.thesis.ProtocolConfigLoader;
  * @param missionFiles   mission files picked one by one; empty to use {@code scenarioFolder}
  * @param speedsFile     the speeds file of {@code missionFiles} (unused with a folder)
  * @param drones         how many drones fly (1..the scenario's); blank for all of them
- * @param link           "unrestricted", "fixed" or "80211a"; {@code fixedRangeM} is the range of "fixed"
+ * @param link           "unrestricted", "fixed", "80211a", or a shared channel ("csma", "csma:logdistance",
+ *                       "ns3"); {@code fixedRangeM} is the range of "fixed"
  * @param tileUrl        XYZ tile server template ({z}, {x}, {y}); blank for the plain grid
  * @param host           the controller's MAVLink UDP address (--host-ip), where SITL and the VMs send to
  * @param port           its port (--port; 0: any free port)

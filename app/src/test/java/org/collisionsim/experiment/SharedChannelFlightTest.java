@@ -2,6 +2,8 @@ package org.collisionsim.experiment;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.link.Ns3Program;
@@ -40,6 +42,32 @@ class SharedChannelFlightTest {
         assertThat(temp.resolve("csma").resolve("plots").resolve("delivery.png")).isNotEmptyFile();
     }
 
+    /**
+     * Paced to the wall clock (as the desktop and SITL runs are), the channel advances with the run's simulated
+     * time: the run is its virtual twin, however busy the machine, but for how the host kept up.
+     */
+    @Test
+    void overTheCarrierSenseChannelAPacedRunIsItsVirtualTwin() throws Exception {
+        run("csma", "virtual");
+        RunResult paced = new Runner().run(Flights.scaled(spec("csma", "paced")), new Flights.Log());
+        assertThat(paced.pacing()).isNotNull();
+        assertThat(paced.beacons().channel().shared()).isTrue();
+        for (String f : FILES) {
+            assertThat(withoutPacing(temp.resolve("paced").resolve(f))).as(f)
+                    .isEqualTo(withoutPacing(temp.resolve("virtual").resolve(f)));
+        }
+    }
+
+    /**
+     * A results file without how the run was paced: the clock, the speed-up and how the host kept up (summary.json's
+     * fields and configuration entries, summary.txt's lines).
+     */
+    private static String withoutPacing(Path file) throws IOException {
+        String text = Files.readString(file);
+        return text.replaceAll("(?s),\\s*\"pacing\" : \\{[^}]*\\}", "")
+                .replaceAll("(?m)^.*\\b(speedup|clock|pacing)\\b.*\\R", "");
+    }
+
     @Tag("ns3")
     @ResourceLock(NS3_CHILDREN)
     @Test
@@ -59,10 +87,14 @@ class SharedChannelFlightTest {
     }
 
     private RunResult run(String link, String name) throws Exception {
+        return new Runner().run(spec(link, name), new Flights.Log());
+    }
+
+    private RunSpec spec(String link, String name) throws Exception {
         RunSpec spec = Flights.spec(Flights.scenario("2-head-on"), temp, temp.resolve(name), true,
                 Experiment.CollisionPolicy.STOP);
-        return new Runner().run(new RunSpec(spec.scenario(), spec.backend(), spec.experiment(), spec.sitlBinary(),
+        return new RunSpec(spec.scenario(), spec.backend(), spec.experiment(), spec.sitlBinary(),
                 spec.configDir(), spec.outDir(), spec.protocol(), spec.medium(), LinkModels.parse(link),
-                spec.collisions()), new Flights.Log());
+                spec.collisions());
     }
 }

@@ -22,6 +22,7 @@ import org.collisionsim.experiment.PluginSources;
 import org.collisionsim.experiment.ProtocolCatalog;
 import org.collisionsim.experiment.RunSpec;
 import org.junit.jupiter.api.BeforeAll;
+import org.collisionsim.link.SharedChannel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.ResourceLock;
@@ -213,6 +214,31 @@ class ConfigDialogTest {
             assertThat(spec.vehicles().vagrant().vmDir()).isEqualTo(fleet);
             assertThat(spec.vehicles().vagrant().knownHosts()).isEqualTo(fleet.resolve("known_hosts"));
             assertThat(spec.vehicles().controllerUdp()).isEqualTo(new InetSocketAddress("127.0.0.1", 14550));
+        }
+    }
+
+    @Test
+    void aSharedChannelCanBeChosenAndFliesTheRun() throws Exception {
+        try (GuiHarness h = new GuiHarness(temp)) {
+            AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(),
+                    new SettingsCheck(Map.of()));
+            DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS)
+                    .using(h.robot());
+            GuiHarness.awaitChecked(config);
+            assertThat(config.comboBox("link").contents()).containsExactly("unrestricted", "fixed", "80211a", "csma",
+                    "csma:logdistance", "ns3");
+            GuiHarness.choose(config.comboBox("link"), "csma:logdistance");
+            config.textBox("fixedRangeM").requireDisabled();
+            GuiHarness.awaitChecked(config);
+            GuiHarness.closeWith(config, "ok");
+
+            GuiHarness.await("the dialog's answer", Duration.ofSeconds(20), () -> answer.get() != null);
+            ConfigDialog.Result r = answer.get().orElseThrow();
+            assertThat(r.settings().linkOption()).isEqualTo("csma:logdistance");
+            RunSpec spec = r.checked().spec(r.checked().protocol(), Path.of("config"),
+                    Files.createDirectories(temp.resolve("run")));
+            assertThat(spec.link()).isInstanceOf(SharedChannel.class);
+            assertThat(spec.link().spec()).isEqualTo("csma:logdistance");
         }
     }
 
