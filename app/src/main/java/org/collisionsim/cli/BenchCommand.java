@@ -1,9 +1,16 @@
 package org.collisionsim.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
 import org.collisionsim.battery.BatteryPlan;
@@ -19,6 +26,8 @@ import org.collisionsim.link.LinkBench;
 import org.collisionsim.link.LinkModel;
 import org.collisionsim.link.LinkModels;
 import org.collisionsim.api.InputException;
+import org.collisionsim.report.LinkPlot;
+import org.collisionsim.report.RunPlots;
 import org.collisionsim.report.RunResult;
 import org.collisionsim.vehicle.emulator.EmulatedBackend;
 import org.collisionsim.vehicle.sitl.SitlBackend;
@@ -177,8 +186,14 @@ final class BenchCommand implements Runnable {
         CommandSpec spec;
 
         @Option(names = "--link", paramLabel = "SPEC", defaultValue = "80211a",
-                description = "Link model, as for run (default ${DEFAULT-VALUE}).")
-        String link;
+                description = "Link model, as for run (default ${DEFAULT-VALUE}); repeatable, each measured in "
+                        + "turn.")
+        List<String> links;
+
+        @Option(names = "--plot", paramLabel = "FILE",
+                description = "Also plot the delivery against distance of every --link, beside the thesis' curve, "
+                        + "into this PNG.")
+        Path plot;
 
         @Option(names = "--drones", paramLabel = "N,N...", split = ",", defaultValue = "2,10,50,100",
                 description = "Fleet sizes of the contention figure (default ${DEFAULT-VALUE}).")
@@ -194,24 +209,47 @@ final class BenchCommand implements Runnable {
         @Override
         public Integer call() throws Exception {
             PrintWriter out = spec.commandLine().getOut();
-            LinkModel model = LinkModels.parse(link);
+            List<LinkModel> models = new ArrayList<>();
+            for (String l : new LinkedHashSet<>(links)) {
+                models.add(LinkModels.parse(l));
+            }
             double simS = OptionRanges.positive("--seconds", seconds, OptionRanges.MAX_DURATION_S);
+            for (int n : drones) {
+                OptionRanges.count("--drones", n, 2, Short.MAX_VALUE);
+            }
+            if (plot != null && !Files.isDirectory(plot.toAbsolutePath().getParent())) {
+                throw new InputException("--plot: " + plot.toAbsolutePath().getParent() + " is not a folder");
+            }
+            Map<String, List<LinkBench.DistancePoint>> curves = new LinkedHashMap<>();
+            for (LinkModel model : models) {
+                curves.put(model.spec(), measure(model, simS, out));
+            }
+            if (plot != null) {
+                RunPlots.writePng(LinkPlot.delivery(curves), plot);
+                out.println("plot written to " + plot);
+            }
+            return 0;
+        }
+
+        /** One link model's two figures, printed; its delivery against distance, for the plot. */
+        private List<LinkBench.DistancePoint> measure(LinkModel model, double simS, PrintWriter out)
+                throws IOException {
             out.printf(Locale.ROOT, "bench link: %s, seed %d%n%10s %10s%n", model.spec(), seed, "distance", "delivered");
-            for (LinkBench.DistancePoint p : LinkBench.distance(model, DISTANCES_M, 200, 1500, seed)) {
+            List<LinkBench.DistancePoint> curve = LinkBench.distance(model, DISTANCES_M, 200, 1500, seed);
+            for (LinkBench.DistancePoint p : curve) {
                 out.printf(Locale.ROOT, "%8.0f m %9.1f %%%n", p.distanceM(), 100 * p.ratio());
             }
             out.printf(Locale.ROOT, "%7s %9s %10s %10s %9s %8s %11s %7s%n", "drones", "sent", "delivered",
                     "collided", "deferred", "airtime", "latency", "wall");
             for (int n : drones) {
                 long t0 = System.nanoTime();
-                LinkBench.ContentionPoint c = LinkBench.contention(model,
-                        OptionRanges.count("--drones", n, 2, Short.MAX_VALUE), 100, simS, seed);
+                LinkBench.ContentionPoint c = LinkBench.contention(model, n, 100, simS, seed);
                 out.printf(Locale.ROOT, "%7d %9d %9.1f%% %10d %9d %7.1f%% %8.3f ms %6.2fs%n", c.drones(), c.sent(),
                         100 * c.ratio(), c.lostByCollision(), c.deferred(), 100 * c.airtimeLoad(),
                         c.meanLatencyMs(), (System.nanoTime() - t0) / 1e9);
                 out.flush();
             }
-            return 0;
+            return curve;
         }
     }
 

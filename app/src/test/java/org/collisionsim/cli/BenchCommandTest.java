@@ -2,6 +2,7 @@ package org.collisionsim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
@@ -9,6 +10,8 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import javax.imageio.ImageIO;
+import org.collisionsim.report.RunPlots;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.parallel.ResourceLock;
@@ -57,6 +60,20 @@ class BenchCommandTest {
         assertThat(out).containsPattern("\\n +50 m +100\\.0 %\\n").containsPattern("\\n +150 m +0\\.0 %\\n");
         // 2 s at 5 Hz: 10 frames a drone, all heard by the other within 100 m
         assertThat(out).containsPattern("\\n +2 +20 +100\\.0% ").containsPattern("\\n +20 +200 ");
+    }
+
+    @Test
+    void linkMeasuresEveryLinkGivenAndPlotsTheirDeliveryBesideTheThesisCurve(@TempDir Path temp) throws Exception {
+        Path png = temp.resolve("delivery.png");
+        String out = run("bench", "link", "--link", "fixed:120", "--link", "unrestricted", "--drones", "2",
+                "--seconds", "1", "--plot", png.toString());
+        assertThat(out).contains("bench link: fixed:120, seed 1", "bench link: unrestricted, seed 1",
+                "plot written to " + png);
+        assertThat(out.indexOf("bench link: unrestricted")).isGreaterThan(out.indexOf("bench link: fixed:120"));
+        assertThat(out).containsPattern("\\n +100 m +100\\.0 %\\n +150 m +0\\.0 %\\n");
+        BufferedImage image = ImageIO.read(png.toFile());
+        assertThat(image.getWidth()).isEqualTo(RunPlots.WIDTH_PX);
+        assertThat(image.getHeight()).isEqualTo(RunPlots.HEIGHT_PX);
     }
 
     @Test
