@@ -18,6 +18,9 @@ import org.jfree.data.xy.XYSeriesCollection;
 public final class LinkPlot {
 
     private static final double MAX_M = 600;
+    /** Told apart on white and in grey print; no yellow. */
+    private static final Color[] PALETTE = {new Color(0xD6, 0x27, 0x28), new Color(0x1F, 0x77, 0xB4),
+        new Color(0x2C, 0xA0, 0x2C), new Color(0xFF, 0x7F, 0x0E), new Color(0x94, 0x67, 0xBD)};
 
     private LinkPlot() {
     }
@@ -48,7 +51,10 @@ public final class LinkPlot {
         renderer.setSeriesStroke(0, new BasicStroke(2.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10,
                 new float[] {8, 6}, 0)); // the reference, dashed under the models
         for (int i = 1; i < data.getSeriesCount(); i++) {
-            renderer.setSeriesStroke(i, new BasicStroke(1.6f));
+            renderer.setSeriesPaint(i, PALETTE[(i - 1) % PALETTE.length]);
+            // thinner for each later model, so that one lying on another (ns-3's defaults on csma:logdistance)
+            // still shows
+            renderer.setSeriesStroke(i, new BasicStroke(Math.max(1f, 4.5f - 1.1f * (i - 1))));
         }
         plot.setRenderer(renderer);
         return chart;
