@@ -158,8 +158,12 @@ public final class ThesisDrone implements DroneProtocol, BeaconSource, Avoidance
                 detector.avoidingId() < 0 ? "done" : "drone " + detector.avoidingId()));
     }
 
+    /**
+     * Landing, or flying its mission's last item (the landing) in AUTO. A drone the protocol stopped just as AUTO
+     * moved on to that item hovers there: it is not landing, and only the protocol can send it on.
+     */
     private boolean landingAtEnd(OwnState s) {
-        return s.mode().equals("LAND") || s.currentWaypoint() >= drone.missionItems() - 1;
+        return s.mode().equals("LAND") || s.mode().equals("AUTO") && s.currentWaypoint() >= drone.missionItems() - 1;
     }
 
     private void finish() {

@@ -49,6 +49,47 @@ class ThesisOnTheTestKitTest {
         assertThat(swarm.finishTest().get(1).stateTimesS()).isNotEmpty();
     }
 
+    /**
+     * A drone stopped just as AUTO moved on to its mission's last item (the landing) hovers there: the protocol must
+     * send it on once the other has gone, or it hovers for ever (it did: a 6-drone run's drone 3 for three hours).
+     */
+    @Test
+    void aDroneStoppedAtItsLastItemIsSentOnOnceTheOtherHasGone() throws Exception {
+        Protocol thesis = new ThesisProtocolFactory().configure(null);
+        Swarm swarm = new Swarm(thesis, List.of(at(0, 0, 20), at(0, 800, 20)));
+        swarm.drone(1).setMission(List.of(at(0, 0, 0), at(0, 0, 20), at(0, 400, 20)));
+        swarm.drone(2).setMission(List.of(at(0, 800, 0), at(0, 800, 20), at(0, -400, 20)));
+        swarm.start();
+        swarm.startTest();
+        double[] northingM = {0, 800};
+        int stopped = 0;
+        for (int step = 0; step < 3000; step++) {
+            for (int id = 1; id <= 2; id++) {
+                if (id == stopped) {
+                    continue;
+                }
+                FakeDrone d = swarm.drone(id);
+                if (d.orders().stream().anyMatch(o -> o.kind() == FakeDrone.Order.Kind.STOP)) {
+                    stopped = id; // it brakes where it is; AUTO had just moved on to the last item
+                    d.placeAt(at(0, northingM[id - 1], 20), 0, 0, "BRAKE");
+                    d.reportCurrentWaypoint(3);
+                    continue;
+                }
+                northingM[id - 1] += id == 1 ? 1 : -1; // 10 m/s, 100 ms a step
+                d.placeAt(at(0, northingM[id - 1], 20), 10, id == 1 ? 0 : 180, "AUTO");
+                d.reportCurrentWaypoint(2);
+            }
+            swarm.advance(Duration.ofMillis(100));
+            if (stopped != 0 && swarm.drone(stopped).orders().stream()
+                    .anyMatch(o -> o.kind() == FakeDrone.Order.Kind.RESUME_MISSION)) {
+                break;
+            }
+        }
+        assertThat(stopped).as("a drone stood still for the other").isPositive();
+        assertThat(swarm.drone(stopped).orders()).extracting(FakeDrone.Order::kind)
+                .as("its orders").contains(FakeDrone.Order.Kind.RESUME_MISSION);
+    }
+
     /** The drone {@code northM} north of HOME at 20 m, in its mission towards waypoint 2 at 10 m/s. */
     private static void fly(FakeDrone d, double northM, double headingDeg) {
         d.placeAt(at(0, northM, 20), 10, headingDeg, "AUTO");
