@@ -9,6 +9,7 @@
 #include "ns3/spectrum-module.h"
 #include "ns3/wifi-module.h"
 
+#include <charconv>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -69,6 +70,27 @@ std::map<std::string, std::string> g_settings = {
     {"delay", "constant"},
 };
 
+// The answer to the current "advance", written with one fwrite when it ends. 100 nodes in range make ~50 000
+// receptions per simulated second: printf's format parsing and multi-precision float formatting were 6 % of the
+// program's instructions; to_chars gives the same digits (its fixed format is defined as printf's "%.*f").
+std::string g_answer;
+
+template <typename T>
+void
+Put(T value)
+{
+    char text[24];
+    g_answer.append(text, std::to_chars(text, text + sizeof text, value).ptr);
+}
+
+// As printf("%.3f"); the buffer holds any double in fixed notation (DBL_MAX has 309 integer digits).
+void
+PutMilli(double value)
+{
+    char text[320];
+    g_answer.append(text, std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, 3).ptr);
+}
+
 void
 OnRx(uint32_t node, Ptr<NetDevice>, Ptr<const Packet> packet, uint16_t, const Address&)
 {
@@ -81,12 +103,17 @@ OnRx(uint32_t node, Ptr<NetDevice>, Ptr<const Packet> packet, uint16_t, const Ad
     }
     g_counters[node].received++;
     const SignalNoiseDbm& s = g_lastSniff[node];
-    std::printf("rx %u %" PRIu64 " %" PRId64 " %.3f %.3f\n",
-                node,
-                payloadId,
-                Simulator::Now().GetNanoSeconds(),
-                s.signal,
-                s.signal - s.noise);
+    g_answer += "rx ";
+    Put(node);
+    g_answer += ' ';
+    Put(payloadId);
+    g_answer += ' ';
+    Put(Simulator::Now().GetNanoSeconds());
+    g_answer += ' ';
+    PutMilli(s.signal);
+    g_answer += ' ';
+    PutMilli(s.signal - s.noise);
+    g_answer += '\n';
 }
 
 // Fired by the PHY in the same event that hands the frame to the MAC, just before: the values of OnRx.
@@ -438,8 +465,12 @@ main()
             // Events at exactly toNs run too: Stop fires after the events already scheduled for its time.
             Simulator::Stop(NanoSeconds(toNs - nowNs));
             Simulator::Run();
-            std::printf("ok %" PRId64 "\n", Simulator::Now().GetNanoSeconds());
+            g_answer += "ok ";
+            Put(Simulator::Now().GetNanoSeconds());
+            g_answer += '\n';
+            std::fwrite(g_answer.data(), 1, g_answer.size(), stdout);
             std::fflush(stdout);
+            g_answer.clear();
         }
         else if (command == "pos")
         {
