@@ -56,7 +56,7 @@ class Ns3ChildProcessTest {
     }
 
     private ChildCli run() throws Exception {
-        // the scaled clock is refused with ns3; on virtual time the long crop-field survey leaves time to act
+        // on virtual time the long crop-field survey leaves time to act
         return ChildCli.start(temp.resolve("log.txt"), "run", Cli.THESIS.resolve("6-crop-field").toString(),
                 "--link", "ns3", "--protocol-config", Cli.protocolConfig(temp).toString(),
                 "--out", temp.resolve("out").toString());
