@@ -3,10 +3,12 @@ package org.collisionsim.avoidance;
 import org.collisionsim.api.UtmPoint;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.TreeMap;
 
 /**
  * The engine's check for actual collisions (SPEC §8) on the drones' current positions (telemetry, not beacons).
@@ -56,55 +58,176 @@ public final class CollisionCheck {
      * Between two checks each drone is taken to move in a straight line, and each pair is judged over the whole
      * interval: two drones closing at 20 m/s are within 5 m of each other for only half a second, less than a
      * check period, and a drone climbing past another may be within the half-height only part of the way.
+     *
+     * <p>Only pairs that can matter are judged: once every measure has a value, a pair whose paths since the
+     * previous check stay at least {@link #reachM()} apart horizontally can neither collide nor lower a minimum.
+     * A uniform grid of cells that wide finds the others, so a check costs about N plus the close pairs, not N²;
+     * the pairs it does judge are judged in the same order as all of them would be, so the results are the same.
      */
     public synchronized List<Collision> check(Map<Integer, UtmPoint> positions, long nowNanos) {
-        List<Map.Entry<Integer, UtmPoint>> drones = new ArrayList<>(positions.entrySet());
-        drones.sort(Map.Entry.comparingByKey());
+        int n = positions.size();
+        int[] ids = new int[n];
+        UtmPoint[] from = new UtmPoint[n];
+        UtmPoint[] to = new UtmPoint[n];
+        int k = 0;
+        for (Map.Entry<Integer, UtmPoint> e : new TreeMap<>(positions).entrySet()) {
+            ids[k] = e.getKey();
+            to[k] = e.getValue();
+            from[k] = previous.getOrDefault(e.getKey(), e.getValue());
+            k++;
+        }
         List<Collision> out = new ArrayList<>();
-        for (int i = 0; i < drones.size(); i++) {
-            int a = drones.get(i).getKey();
-            UtmPoint a1 = drones.get(i).getValue();
-            UtmPoint a0 = previous.getOrDefault(a, a1);
-            for (int j = i + 1; j < drones.size(); j++) {
-                int b = drones.get(j).getKey();
-                UtmPoint b1 = drones.get(j).getValue();
-                Relative rel = Relative.of(a0, a1, previous.getOrDefault(b, b1), b1);
-                double tH = rel.closestHorizontalT();
-                double hM = Math.sqrt(rel.horizontal2(tH));
-                // every measure below is at least the unrestricted horizontal closest approach: with N drones
-                // most of the N² pairs are far apart and stop here
-                if (hM >= radiusM && !below(hM, closestHorizontal) && !below(hM, closest)) {
-                    continue;
+        double reachM = reachM();
+        if (Double.isInfinite(reachM)) {
+            for (int a = 0; a < n; a++) {
+                for (int b = a + 1; b < n; b++) {
+                    judge(ids, from, to, a, b, nowNanos, out);
                 }
-                double[] band = rel.withinHalfHeight(halfHeightM);
-                if (band != null) {
-                    double t = Math.max(band[0], Math.min(band[1], tH));
-                    double hBandM = Math.sqrt(rel.horizontal2(t));
-                    if (hBandM < radiusM) {
-                        out.add(new Collision(a, b, hBandM, Math.abs(rel.dz(t)), nowNanos));
-                    }
-                    if (below(hBandM, closestHorizontal)) {
-                        closestHorizontal = new Separation(a, b, hBandM, nowNanos);
-                    }
-                }
-                if (hM < radiusM) {
-                    double vM = rel.leastVerticalWithinRadius(radiusM);
-                    if (below(vM, closestVertical)) {
-                        closestVertical = new Separation(a, b, vM, nowNanos);
-                    }
-                }
-                // its 3D distance is never below its horizontal one
-                if (below(hM, closest)) {
-                    double d3 = rel.closest3dM();
-                    if (below(d3, closest)) {
-                        closest = new Separation(a, b, d3, nowNanos);
-                    }
+            }
+        } else {
+            PathGrid grid = new PathGrid(reachM, from, to);
+            for (int a = 0; a < n; a++) {
+                for (int b : grid.laterNear(a)) {
+                    judge(ids, from, to, a, b, nowNanos, out);
                 }
             }
         }
         previous.clear();
         previous.putAll(positions);
         return out;
+    }
+
+    /**
+     * The horizontal distance from which on a pair is not judged: the largest of the radius and the minima so far,
+     * as the judging below skips any pair farther apart than all three; infinite while a minimum has no value.
+     */
+    private double reachM() {
+        if (closest == null || closestHorizontal == null) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return Math.max(radiusM, Math.max(closest.distanceM(), closestHorizontal.distanceM()));
+    }
+
+    /** Judges the pair of the drones at indices a < b over the interval. */
+    private void judge(int[] ids, UtmPoint[] from, UtmPoint[] to, int ai, int bi, long nowNanos,
+                       List<Collision> out) {
+        int a = ids[ai];
+        int b = ids[bi];
+        Relative rel = Relative.of(from[ai], to[ai], from[bi], to[bi]);
+        double tH = rel.closestHorizontalT();
+        double hM = Math.sqrt(rel.horizontal2(tH));
+        // every measure below is at least the unrestricted horizontal closest approach: with N drones most of
+        // the pairs are far apart and stop here
+        if (hM >= radiusM && !below(hM, closestHorizontal) && !below(hM, closest)) {
+            return;
+        }
+        double[] band = rel.withinHalfHeight(halfHeightM);
+        if (band != null) {
+            double t = Math.max(band[0], Math.min(band[1], tH));
+            double hBandM = Math.sqrt(rel.horizontal2(t));
+            if (hBandM < radiusM) {
+                out.add(new Collision(a, b, hBandM, Math.abs(rel.dz(t)), nowNanos));
+            }
+            if (below(hBandM, closestHorizontal)) {
+                closestHorizontal = new Separation(a, b, hBandM, nowNanos);
+            }
+        }
+        if (hM < radiusM) {
+            double vM = rel.leastVerticalWithinRadius(radiusM);
+            if (below(vM, closestVertical)) {
+                closestVertical = new Separation(a, b, vM, nowNanos);
+            }
+        }
+        // its 3D distance is never below its horizontal one
+        if (below(hM, closest)) {
+            double d3 = rel.closest3dM();
+            if (below(d3, closest)) {
+                closest = new Separation(a, b, d3, nowNanos);
+            }
+        }
+    }
+
+    /**
+     * The drones' horizontal paths since the previous check (the box around each one's two positions) in square
+     * cells {@code cellM} wide, each drone in every cell its box touches.
+     */
+    private static final class PathGrid {
+        private final double cellM;
+        private final double[] minX;
+        private final double[] minY;
+        private final double[] maxX;
+        private final double[] maxY;
+        private final Map<Long, int[]> cells = new HashMap<>();
+        private final Map<Long, Integer> sizes = new HashMap<>();
+        /** Per drone, the last drone whose neighbours it was listed among: each pair is listed once. */
+        private final int[] listedFor;
+
+        PathGrid(double cellM, UtmPoint[] from, UtmPoint[] to) {
+            this.cellM = cellM;
+            int n = from.length;
+            minX = new double[n];
+            minY = new double[n];
+            maxX = new double[n];
+            maxY = new double[n];
+            listedFor = new int[n];
+            for (int i = 0; i < n; i++) {
+                minX[i] = Math.min(from[i].eastingM(), to[i].eastingM());
+                maxX[i] = Math.max(from[i].eastingM(), to[i].eastingM());
+                minY[i] = Math.min(from[i].northingM(), to[i].northingM());
+                maxY[i] = Math.max(from[i].northingM(), to[i].northingM());
+                listedFor[i] = -1;
+                for (long cx = cell(minX[i]); cx <= cell(maxX[i]); cx++) {
+                    for (long cy = cell(minY[i]); cy <= cell(maxY[i]); cy++) {
+                        add(key(cx, cy), i);
+                    }
+                }
+            }
+        }
+
+        /** The drones after {@code a} (by index) whose boxes come within a cell of its own, in index order. */
+        int[] laterNear(int a) {
+            int[] near = new int[8];
+            int count = 0;
+            for (long cx = cell(minX[a] - cellM); cx <= cell(maxX[a] + cellM); cx++) {
+                for (long cy = cell(minY[a] - cellM); cy <= cell(maxY[a] + cellM); cy++) {
+                    long key = key(cx, cy);
+                    int[] members = cells.get(key);
+                    int size = members == null ? 0 : sizes.get(key);
+                    for (int m = 0; m < size; m++) {
+                        int b = members[m];
+                        if (b > a && listedFor[b] != a) {
+                            listedFor[b] = a;
+                            if (count == near.length) {
+                                near = Arrays.copyOf(near, count * 2);
+                            }
+                            near[count++] = b;
+                        }
+                    }
+                }
+            }
+            int[] out = Arrays.copyOf(near, count);
+            Arrays.sort(out);
+            return out;
+        }
+
+        private long cell(double m) {
+            return (long) Math.floor(m / cellM);
+        }
+
+        private static long key(long cx, long cy) {
+            return (cx << 32) ^ (cy & 0xffffffffL);
+        }
+
+        private void add(long key, int drone) {
+            int[] members = cells.get(key);
+            int size = members == null ? 0 : sizes.get(key);
+            if (members == null || size == members.length) {
+                members = members == null ? new int[4] : Arrays.copyOf(members, size * 2);
+                cells.put(key, members);
+            }
+            members[size] = drone;
+            sizes.put(key, size + 1);
+        }
     }
 
     private static boolean below(double m, Separation least) {
