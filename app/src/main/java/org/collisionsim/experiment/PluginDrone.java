@@ -250,8 +250,9 @@ final class PluginDrone implements DroneContext {
             } catch (RuntimeException | Error e) {
                 if (!viewThrew) {
                     viewThrew = true;
-                    log("protocol " + protocolName + " threw " + e + " in " + what + "; its view is shown empty "
-                            + "when it throws (said once), the protocol runs on");
+                    // "view" for status too: by default it is the view, the method a plug-in writes
+                    log("protocol " + protocolName + " threw " + e + " in view; its view is shown empty when it "
+                            + "throws (said once), the protocol runs on");
                 }
                 return ProtocolView.NONE;
             }

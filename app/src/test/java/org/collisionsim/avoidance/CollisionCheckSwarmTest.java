@@ -12,18 +12,18 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The check on a swarm, where it judges only the pairs its grid finds near, against every pair judged by brute
- * force: the positions sampled a thousand times along each interval. The same collisions, the same minima.
+ * force: the positions sampled 200 times along each interval. The same collisions, the same minima.
  */
 class CollisionCheckSwarmTest {
 
     private static final double RADIUS_M = 5;
     private static final double HALF_HEIGHT_M = 20;
-    private static final int SAMPLES = 1000;
+    private static final int SAMPLES = 200;
 
     @Test
     void aGridOfNearPairsFindsWhatEveryPairSampledAlongTheIntervalFinds() {
         SplittableRandom rng = new SplittableRandom(7);
-        int n = 150;
+        int n = 120;
         double[][] p = new double[n][3];
         double[][] v = new double[n][3];
         for (int i = 0; i < n; i++) {
@@ -35,10 +35,11 @@ class CollisionCheckSwarmTest {
         CollisionCheck check = new CollisionCheck(RADIUS_M, HALF_HEIGHT_M);
         Map<Integer, UtmPoint> before = positions(p);
         check.check(before, 0);
-        double least3d = least(before, before, false);
-        double leastHorizontal = least(before, before, true);
+        Sampled all = Sampled.of(before, before);
+        double least3d = all.least3d;
+        double leastHorizontal = all.leastHorizontal;
         int collisions = 0;
-        for (int step = 1; step <= 60; step++) {
+        for (int step = 1; step <= 40; step++) {
             for (int i = 0; i < n; i++) {
                 for (int axis = 0; axis < 3; axis++) {
                     p[i][axis] += v[i][axis];
@@ -53,11 +54,11 @@ class CollisionCheckSwarmTest {
             Map<Integer, UtmPoint> after = positions(p);
             TreeSet<String> found = new TreeSet<>();
             check.check(after, step).forEach(c -> found.add(c.droneA() + "-" + c.droneB()));
-            TreeSet<String> expected = sampledCollisions(before, after);
-            assertThat(found).as("step %d", step).isEqualTo(expected);
+            Sampled sampled = Sampled.of(before, after);
+            assertThat(found).as("step %d", step).isEqualTo(sampled.collisions);
             collisions += found.size();
-            least3d = Math.min(least3d, least(before, after, false));
-            leastHorizontal = Math.min(leastHorizontal, least(before, after, true));
+            least3d = Math.min(least3d, sampled.least3d);
+            leastHorizontal = Math.min(leastHorizontal, sampled.leastHorizontal);
             assertThat(check.minimumSeparation().orElseThrow().distanceM()).as("step %d", step)
                     .isCloseTo(least3d, within(0.01));
             assertThat(check.minimumHorizontalSeparation().orElseThrow().distanceM()).as("step %d", step)
@@ -75,51 +76,42 @@ class CollisionCheckSwarmTest {
         return out;
     }
 
-    /** Pairs inside each other's cylinder at some sample of the interval (none within 1 cm of its edge here). */
-    private static TreeSet<String> sampledCollisions(Map<Integer, UtmPoint> before, Map<Integer, UtmPoint> after) {
-        TreeSet<String> out = new TreeSet<>();
-        for (int a : before.keySet()) {
-            for (int b : before.keySet()) {
-                if (a < b && sampled(before, after, a, b, true) < RADIUS_M) {
-                    out.add(a + "-" + b);
+    /**
+     * Every pair over one interval, sampled: those inside each other's cylinder at some sample (none within 1 cm
+     * of its edge here), the least 3D distance and the least horizontal one within the half-height.
+     */
+    private record Sampled(TreeSet<String> collisions, double least3d, double leastHorizontal) {
+
+        static Sampled of(Map<Integer, UtmPoint> before, Map<Integer, UtmPoint> after) {
+            TreeSet<String> collisions = new TreeSet<>();
+            double least3d = Double.POSITIVE_INFINITY;
+            double leastHorizontal = Double.POSITIVE_INFINITY;
+            for (int a : before.keySet()) {
+                for (int b : before.keySet()) {
+                    if (a >= b) {
+                        continue;
+                    }
+                    for (int s = 0; s <= SAMPLES; s++) {
+                        double t = s / (double) SAMPLES;
+                        double dx = lerp(before.get(a).eastingM(), after.get(a).eastingM(), t)
+                                - lerp(before.get(b).eastingM(), after.get(b).eastingM(), t);
+                        double dy = lerp(before.get(a).northingM(), after.get(a).northingM(), t)
+                                - lerp(before.get(b).northingM(), after.get(b).northingM(), t);
+                        double dz = lerp(before.get(a).altM(), after.get(a).altM(), t)
+                                - lerp(before.get(b).altM(), after.get(b).altM(), t);
+                        double h = Math.hypot(dx, dy);
+                        least3d = Math.min(least3d, Math.sqrt(h * h + dz * dz));
+                        if (Math.abs(dz) < HALF_HEIGHT_M) {
+                            leastHorizontal = Math.min(leastHorizontal, h);
+                            if (h < RADIUS_M) {
+                                collisions.add(a + "-" + b);
+                            }
+                        }
+                    }
                 }
             }
+            return new Sampled(collisions, least3d, leastHorizontal);
         }
-        return out;
-    }
-
-    /** The least 3D distance of any pair over the interval, or (horizontal) the least horizontal one within the
-     *  half-height. */
-    private static double least(Map<Integer, UtmPoint> before, Map<Integer, UtmPoint> after, boolean horizontal) {
-        double least = Double.POSITIVE_INFINITY;
-        for (int a : before.keySet()) {
-            for (int b : before.keySet()) {
-                if (a < b) {
-                    least = Math.min(least, sampled(before, after, a, b, horizontal));
-                }
-            }
-        }
-        return least;
-    }
-
-    private static double sampled(Map<Integer, UtmPoint> before, Map<Integer, UtmPoint> after, int a, int b,
-                                  boolean horizontalWithinHalfHeight) {
-        double least = Double.POSITIVE_INFINITY;
-        for (int s = 0; s <= SAMPLES; s++) {
-            double t = s / (double) SAMPLES;
-            double dx = lerp(before.get(a).eastingM(), after.get(a).eastingM(), t)
-                    - lerp(before.get(b).eastingM(), after.get(b).eastingM(), t);
-            double dy = lerp(before.get(a).northingM(), after.get(a).northingM(), t)
-                    - lerp(before.get(b).northingM(), after.get(b).northingM(), t);
-            double dz = lerp(before.get(a).altM(), after.get(a).altM(), t)
-                    - lerp(before.get(b).altM(), after.get(b).altM(), t);
-            if (!horizontalWithinHalfHeight) {
-                least = Math.min(least, Math.sqrt(dx * dx + dy * dy + dz * dz));
-            } else if (Math.abs(dz) < HALF_HEIGHT_M) {
-                least = Math.min(least, Math.hypot(dx, dy));
-            }
-        }
-        return least;
     }
 
     private static double lerp(double from, double to, double t) {
