@@ -65,7 +65,7 @@ final class FlightOptions {
     @Option(names = "--link", paramLabel = "unrestricted|fixed:R|80211a|csma[:logdistance]|ns3[:FILE]",
             defaultValue = "80211a",
             description = "Wireless link model between drones (default ${DEFAULT-VALUE}); csma and ns3 model the "
-                    + "shared channel (contention, collisions) on virtual time, docs/link.md.")
+                    + "shared channel (contention, collisions), on every clock: docs/link.md.")
     String link;
 
     @Option(names = "--protocol-config", paramLabel = "FILE",
