@@ -9,16 +9,15 @@ import org.collisionsim.report.TrackSample;
 /**
  * One drone's track on its own clock, in a flat east-north frame around a chosen origin: what the phase splitter and
  * the path comparison read. The vehicle's clock comes from each report's time_boot_ms ({@link
- * TrackSample#vehicleTimeS()}); SITL stamps two or three consecutive reports with the same millisecond count, so each
- * report's own time is read from a straight line fitted to the reports within {@link #FIT_WINDOW_S} of it on the
- * simulation clock, which is finer. Without vehicle times (older folders) the simulation clock stands in.
+ * TrackSample#vehicleTimeS()}). SITL 3.5.7 reports its position at 10 Hz but moves time_boot_ms on only every 0.2 s,
+ * so two reports share each count, a metre apart at cruise; the reports with one count share the step to the next
+ * count evenly, in order. The simulation clock cannot time them: under load the run receives a second's reports in
+ * one burst, at one instant. A row that repeats the last report (the recorder writes one per change of state, such
+ * as a HEARTBEAT's mode) keeps its time. Without vehicle times (older folders) the simulation clock stands in.
  *
  * @param points the reports, in order
  */
 public record FlightTrack(List<Point> points) {
-
-    /** Half-width of the window of the clock fit, simulated seconds: long against SITL's steps, short against drift. */
-    static final double FIT_WINDOW_S = 5.0;
 
     /**
      * One report.
@@ -26,11 +25,14 @@ public record FlightTrack(List<Point> points) {
      * @param ownS  the vehicle's own clock, seconds
      * @param eastM east of the origin
      */
-    public record Point(double ownS, double eastM, double northM, double altM, double speedMps, String mode,
-                        boolean armed) {
+    public record Point(double ownS, double eastM, double northM, double altM, String mode, boolean armed) {
 
         double horizontalDistanceM(double e, double n) {
             return Math.hypot(eastM - e, northM - n);
+        }
+
+        double horizontalDistanceM(Point o) {
+            return horizontalDistanceM(o.eastM, o.northM);
         }
     }
 
@@ -38,14 +40,17 @@ public record FlightTrack(List<Point> points) {
         points = List.copyOf(points);
     }
 
-    /** The track of a results folder's drone-&lt;id&gt;.csv, positions around {@code origin}. */
+    /**
+     * The track of a results folder's drone-&lt;id&gt;.csv, positions around {@code origin}. The reported speed is
+     * not kept: the phases are cut on the speed flown between the positions ({@link PhaseSplitter}).
+     */
     public static FlightTrack of(List<TrackSample> samples, GeoPoint origin) {
         double[] own = ownClock(samples);
         List<Point> out = new ArrayList<>(samples.size());
         for (int i = 0; i < samples.size(); i++) {
             TrackSample s = samples.get(i);
             double[] en = eastNorth(origin, s.latDeg(), s.lonDeg());
-            out.add(new Point(own[i], en[0], en[1], s.relativeAltM(), s.groundSpeedMps(), s.mode(), s.armed()));
+            out.add(new Point(own[i], en[0], en[1], s.relativeAltM(), s.mode(), s.armed()));
         }
         return new FlightTrack(out);
     }
@@ -61,49 +66,34 @@ public record FlightTrack(List<Point> points) {
     private static double[] ownClock(List<TrackSample> samples) {
         double[] own = new double[samples.size()];
         int from = 0;
-        int to = 0;
-        for (int i = 0; i < samples.size(); i++) {
-            double t = samples.get(i).timeS();
-            double v = samples.get(i).vehicleTimeS();
-            if (Double.isNaN(v)) {
-                own[i] = t;
+        while (from < samples.size()) {
+            double count = samples.get(from).vehicleTimeS();
+            if (Double.isNaN(count)) {
+                own[from] = samples.get(from).timeS();
+                from++;
                 continue;
             }
-            while (samples.get(from).timeS() < t - FIT_WINDOW_S) {
-                from++;
+            int to = from;
+            int k = -1;
+            for (; to < samples.size() && samples.get(to).vehicleTimeS() == count; to++) {
+                k += to > from && repeats(samples.get(to), samples.get(to - 1)) ? 0 : 1;
+                own[to] = k; // the report's place among this count's, for now
             }
-            while (to < samples.size() && samples.get(to).timeS() <= t + FIT_WINDOW_S) {
-                to++;
+            // the last count's reports, with no next count to share, all read it
+            double next = to < samples.size() && !Double.isNaN(samples.get(to).vehicleTimeS())
+                    ? samples.get(to).vehicleTimeS() : count;
+            double share = (next - count) / (k + 1);
+            for (int i = from; i < to; i++) {
+                own[i] = count + own[i] * share;
             }
-            own[i] = fitAt(samples, from, to, t);
+            from = to;
         }
         return own;
     }
 
-    /** The least-squares line of vehicle time on simulated time over samples [from, to), read at {@code t}. */
-    private static double fitAt(List<TrackSample> samples, int from, int to, double t) {
-        double n = 0;
-        double sx = 0;
-        double sy = 0;
-        double sxx = 0;
-        double sxy = 0;
-        for (int j = from; j < to; j++) {
-            TrackSample s = samples.get(j);
-            if (Double.isNaN(s.vehicleTimeS())) {
-                continue;
-            }
-            double x = s.timeS() - t;
-            n++;
-            sx += x;
-            sy += s.vehicleTimeS();
-            sxx += x * x;
-            sxy += x * s.vehicleTimeS();
-        }
-        double denominator = n * sxx - sx * sx;
-        if (denominator <= 1e-12) {
-            return sy / n;
-        }
-        double slope = (n * sxy - sx * sy) / denominator;
-        return (sy - slope * sx) / n; // the line's value at x = 0, i.e. at t
+    /** Within one time_boot_ms count, the same report written again: its position and altitude unchanged. */
+    private static boolean repeats(TrackSample s, TrackSample previous) {
+        return s.latDeg() == previous.latDeg() && s.lonDeg() == previous.lonDeg()
+                && s.relativeAltM() == previous.relativeAltM();
     }
 }

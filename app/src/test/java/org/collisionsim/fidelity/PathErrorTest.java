@@ -13,12 +13,12 @@ class PathErrorTest {
     /** North at 10 m/s from {@code autoS}, {@code behindM} behind, reporting every {@code stepS}. */
     private static FlightTrack flight(double autoS, double behindM, double stepS) {
         List<FlightTrack.Point> p = new ArrayList<>();
-        p.add(new FlightTrack.Point(autoS - 1, 0, 0, 5, 0, "GUIDED", true));
+        p.add(new FlightTrack.Point(autoS - 1, 0, 0, 5, "GUIDED", true));
         for (double t = 0; t <= 60; t += stepS) {
             double north = Math.max(0, 10 * t - behindM * Math.min(1, t / 30));
-            p.add(new FlightTrack.Point(autoS + t, 0, north, 5, 10, "AUTO", true));
+            p.add(new FlightTrack.Point(autoS + t, 0, north, 5, "AUTO", true));
         }
-        p.add(new FlightTrack.Point(autoS + 61, 0, 600, 0, 0, "AUTO", false));
+        p.add(new FlightTrack.Point(autoS + 61, 0, 600, 0, "AUTO", false));
         return new FlightTrack(p);
     }
 

@@ -12,7 +12,7 @@ import org.junit.jupiter.api.Test;
 /**
  * The phase splitter on a real flight: drone 1 of the SITL run that {@link EmulatorPinnedToSitlTest#RECORDED} was
  * recorded from (its results folder, cut to drone 1 and to the reports from 6 s before GUIDED to 6 s after the
- * disarm: the own-clock fit sees what it saw in the whole run).
+ * disarm).
  */
 class RecordedSitlFlightTest {
 
