@@ -218,7 +218,7 @@ class ConfigDialogTest {
     }
 
     @Test
-    void aSharedChannelCanBeChosenAndFliesTheRun() throws Exception {
+    void aSharedChannelCanBeChosenAndReachesTheRun() throws Exception {
         try (GuiHarness h = new GuiHarness(temp)) {
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(),
                     new SettingsCheck(Map.of()));
