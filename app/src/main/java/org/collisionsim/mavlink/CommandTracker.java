@@ -56,7 +56,6 @@ final class CommandTracker {
         checkTimeout(link);
     }
 
-    /** Fails the order in flight and every queued one (link lost, controller closed). */
     /** Fails every queued order, not the one in flight (which has gone out already). */
     void failQueued(CommandResult result) {
         while (!queue.isEmpty()) {
@@ -64,6 +63,7 @@ final class CommandTracker {
         }
     }
 
+    /** Fails the order in flight and every queued one (link lost, controller closed). */
     void failAll(CommandResult result) {
         if (inFlight != null) {
             fail(inFlight, result);
