@@ -220,10 +220,11 @@ class ConfigDialogTest {
     @Test
     void aSharedChannelCanBeChosenAndReachesTheRun() throws Exception {
         try (GuiHarness h = new GuiHarness(temp)) {
+            Robot robot = h.robot(); // first, as in the other tests: it installs the look the dialog is made in
             AtomicReference<Optional<ConfigDialog.Result>> answer = open(DesktopSettings.defaults(),
                     new SettingsCheck(Map.of()));
             DialogFixture config = WindowFinder.findDialog("config").withTimeout(60, TimeUnit.SECONDS)
-                    .using(h.robot());
+                    .using(robot);
             GuiHarness.awaitChecked(config);
             assertThat(config.comboBox("link").contents()).containsExactly("unrestricted", "fixed", "80211a", "csma",
                     "csma:logdistance", "ns3");
