@@ -31,7 +31,8 @@ public record ProtocolConfig(
 
     public static ProtocolConfig defaults() {
         return new ProtocolConfig(
-                Duration.ofMillis(200), Duration.ZERO, 5, Duration.ofSeconds(10), Duration.ofSeconds(25), Duration.ofMillis(500),
+                Duration.ofMillis(200), Duration.ZERO, 5, Duration.ofSeconds(10), Duration.ofSeconds(25),
+                Duration.ofMillis(500),
                 1.0, 50,
                 Duration.ofMillis(500), 5.0, 20.0,
                 20.0, 50.0, Duration.ofMillis(500), 90.0,
