@@ -120,43 +120,26 @@ public final class EmulatedCopter {
     public void handle(int senderSystemId, int senderComponentId, Object payload, long simNanos) {
         advanceTo(simNanos);
         mission.setPeer(senderSystemId, senderComponentId);
-        if (payload instanceof SetMode m) {
-            if (addressedToMe(m.targetSystem())) {
-                modes.onSetMode(m, now);
-            }
-        } else if (payload instanceof CommandLong c) {
-            if (addressedToMe(c.targetSystem())) {
-                modes.onCommand(c, now);
-            }
-        } else if (payload instanceof RequestDataStream r) {
-            if (addressedToMe(r.targetSystem())) {
-                telemetry.onRequestDataStream(r, now);
-            }
-        } else if (payload instanceof SetPositionTargetLocalNed t) {
-            if (addressedToMe(t.targetSystem())) {
-                targets.onLocalNed(t, now);
-            }
-        } else if (payload instanceof SetPositionTargetGlobalInt t) {
-            if (addressedToMe(t.targetSystem())) {
-                targets.onGlobalInt(t, now);
-            }
-        } else if (payload instanceof RcChannelsOverride rc) {
-            if (addressedToMe(rc.targetSystem())) {
-                throttle.onOverride(rc, now);
-            }
-        } else if (payload instanceof ParamSet p) {
-            if (addressedToMe(p.targetSystem())) {
-                params.onSet(p);
-            }
-        } else if (payload instanceof ParamRequestRead p) {
-            if (addressedToMe(p.targetSystem())) {
-                params.onRequestRead(p);
-            }
-        } else if (payload instanceof ParamRequestList p) {
-            if (addressedToMe(p.targetSystem())) {
-                params.onRequestList();
-            }
+        if (payload instanceof SetMode m && addressedToMe(m.targetSystem())) {
+            modes.onSetMode(m, now);
+        } else if (payload instanceof CommandLong c && addressedToMe(c.targetSystem())) {
+            modes.onCommand(c, now);
+        } else if (payload instanceof RequestDataStream r && addressedToMe(r.targetSystem())) {
+            telemetry.onRequestDataStream(r, now);
+        } else if (payload instanceof SetPositionTargetLocalNed t && addressedToMe(t.targetSystem())) {
+            targets.onLocalNed(t, now);
+        } else if (payload instanceof SetPositionTargetGlobalInt t && addressedToMe(t.targetSystem())) {
+            targets.onGlobalInt(t, now);
+        } else if (payload instanceof RcChannelsOverride rc && addressedToMe(rc.targetSystem())) {
+            throttle.onOverride(rc, now);
+        } else if (payload instanceof ParamSet p && addressedToMe(p.targetSystem())) {
+            params.onSet(p);
+        } else if (payload instanceof ParamRequestRead p && addressedToMe(p.targetSystem())) {
+            params.onRequestRead(p);
+        } else if (payload instanceof ParamRequestList p && addressedToMe(p.targetSystem())) {
+            params.onRequestList();
         } else {
+            // the mission protocol's messages; the server ignores the rest, and what is addressed to another copter
             mission.handle(payload, now, modes);
         }
     }
