@@ -1,9 +1,10 @@
 package org.collisionsim.avoidance;
 
 import org.collisionsim.api.UtmPoint;
+import org.collisionsim.geo.Grid;
 
 import java.util.ArrayList;
-import java.util.Arrays;
+import java.util.BitSet;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -61,8 +62,9 @@ public final class CollisionCheck {
      *
      * <p>Only pairs that can matter are judged: once every measure has a value, a pair whose paths since the
      * previous check stay at least {@link #reachM()} apart horizontally can neither collide nor lower a minimum.
-     * A uniform grid of cells that wide finds the others, so a check costs about N plus the close pairs, not N²;
-     * the pairs it does judge are judged in the same order as all of them would be, so the results are the same.
+     * Such a pair ends the interval within the reach plus both paths' lengths of each other, so a {@link Grid} of
+     * cells that wide finds the others: a check costs about N plus the close pairs, not N². The pairs it does judge
+     * are judged in the same order as all of them would be, so the results are the same.
      */
     public synchronized List<Collision> check(Map<Integer, UtmPoint> positions, long nowNanos) {
         int n = positions.size();
@@ -85,9 +87,24 @@ public final class CollisionCheck {
                 }
             }
         } else {
-            PathGrid grid = new PathGrid(reachM, from, to);
+            double longestPathM = 0;
             for (int a = 0; a < n; a++) {
-                for (int b : grid.laterNear(a)) {
+                longestPathM = Math.max(longestPathM, from[a].horizontalDistanceM(to[a]));
+            }
+            Grid grid = new Grid(n, reachM + 2 * longestPathM);
+            for (int a = 0; a < n; a++) {
+                grid.move(a, to[a].eastingM(), to[a].northingM());
+            }
+            BitSet later = new BitSet(n); // the later drones near a, in index order; emptied as they are judged
+            for (int a = 0; a < n; a++) {
+                int first = a;
+                grid.near(to[a].eastingM(), to[a].northingM(), b -> {
+                    if (b > first) {
+                        later.set(b);
+                    }
+                });
+                for (int b = later.nextSetBit(0); b >= 0; b = later.nextSetBit(b + 1)) {
+                    later.clear(b);
                     judge(ids, from, to, a, b, nowNanos, out);
                 }
             }
@@ -144,89 +161,6 @@ public final class CollisionCheck {
             if (below(d3, closest)) {
                 closest = new Separation(a, b, d3, nowNanos);
             }
-        }
-    }
-
-    /**
-     * The drones' horizontal paths since the previous check (the box around each one's two positions) in square
-     * cells {@code cellM} wide, each drone in every cell its box touches.
-     */
-    private static final class PathGrid {
-        private final double cellM;
-        private final double[] minX;
-        private final double[] minY;
-        private final double[] maxX;
-        private final double[] maxY;
-        private final Map<Long, int[]> cells = new HashMap<>();
-        private final Map<Long, Integer> sizes = new HashMap<>();
-        /** Per drone, the last drone whose neighbours it was listed among: each pair is listed once. */
-        private final int[] listedFor;
-
-        PathGrid(double cellM, UtmPoint[] from, UtmPoint[] to) {
-            this.cellM = cellM;
-            int n = from.length;
-            minX = new double[n];
-            minY = new double[n];
-            maxX = new double[n];
-            maxY = new double[n];
-            listedFor = new int[n];
-            for (int i = 0; i < n; i++) {
-                minX[i] = Math.min(from[i].eastingM(), to[i].eastingM());
-                maxX[i] = Math.max(from[i].eastingM(), to[i].eastingM());
-                minY[i] = Math.min(from[i].northingM(), to[i].northingM());
-                maxY[i] = Math.max(from[i].northingM(), to[i].northingM());
-                listedFor[i] = -1;
-                for (long cx = cell(minX[i]); cx <= cell(maxX[i]); cx++) {
-                    for (long cy = cell(minY[i]); cy <= cell(maxY[i]); cy++) {
-                        add(key(cx, cy), i);
-                    }
-                }
-            }
-        }
-
-        /** The drones after {@code a} (by index) whose boxes come within a cell of its own, in index order. */
-        int[] laterNear(int a) {
-            int[] near = new int[8];
-            int count = 0;
-            for (long cx = cell(minX[a] - cellM); cx <= cell(maxX[a] + cellM); cx++) {
-                for (long cy = cell(minY[a] - cellM); cy <= cell(maxY[a] + cellM); cy++) {
-                    long key = key(cx, cy);
-                    int[] members = cells.get(key);
-                    int size = members == null ? 0 : sizes.get(key);
-                    for (int m = 0; m < size; m++) {
-                        int b = members[m];
-                        if (b > a && listedFor[b] != a) {
-                            listedFor[b] = a;
-                            if (count == near.length) {
-                                near = Arrays.copyOf(near, count * 2);
-                            }
-                            near[count++] = b;
-                        }
-                    }
-                }
-            }
-            int[] out = Arrays.copyOf(near, count);
-            Arrays.sort(out);
-            return out;
-        }
-
-        private long cell(double m) {
-            return (long) Math.floor(m / cellM);
-        }
-
-        private static long key(long cx, long cy) {
-            return (cx << 32) ^ (cy & 0xffffffffL);
-        }
-
-        private void add(long key, int drone) {
-            int[] members = cells.get(key);
-            int size = members == null ? 0 : sizes.get(key);
-            if (members == null || size == members.length) {
-                members = members == null ? new int[4] : Arrays.copyOf(members, size * 2);
-                cells.put(key, members);
-            }
-            members[size] = drone;
-            sizes.put(key, size + 1);
         }
     }
 

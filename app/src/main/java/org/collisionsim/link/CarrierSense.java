@@ -1,5 +1,7 @@
 package org.collisionsim.link;
 
+import org.collisionsim.geo.Grid;
+
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;

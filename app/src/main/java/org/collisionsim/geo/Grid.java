@@ -1,4 +1,4 @@
-package org.collisionsim.link;
+package org.collisionsim.geo;
 
 import java.util.Arrays;
 import java.util.HashMap;
@@ -6,10 +6,11 @@ import java.util.Map;
 import java.util.function.IntConsumer;
 
 /**
- * Nodes in square cells as wide as the sensing range, so the nodes a frame can reach are found in the 3 × 3 cells
- * around its sender instead of among all of them: what keeps a thousand drones cheap.
+ * Nodes in square cells of a fixed width, so the nodes within that width of a point are found in the 3 × 3 cells
+ * around it instead of among all of them: what keeps a thousand drones cheap (the carrier-sense channel's reach,
+ * the collision check's close pairs).
  */
-final class Grid {
+public final class Grid {
 
     private final double cellM;
     private final Map<Long, int[]> cells = new HashMap<>();
@@ -17,13 +18,14 @@ final class Grid {
     private final long[] cellOf;
     private final boolean[] placed;
 
-    Grid(int nodes, double cellM) {
+    public Grid(int nodes, double cellM) {
         this.cellM = cellM;
         this.cellOf = new long[nodes];
         this.placed = new boolean[nodes];
     }
 
-    void move(int node, double xM, double yM) {
+    /** Node {@code node} (0 .. nodes − 1) is at {@code (xM, yM)} from now on. */
+    public void move(int node, double xM, double yM) {
         long cell = key((int) Math.floor(xM / cellM), (int) Math.floor(yM / cellM));
         if (placed[node] && cellOf[node] == cell) {
             return;
@@ -44,7 +46,7 @@ final class Grid {
     }
 
     /** Every placed node in the cells around {@code (xM, yM)}, the caller's own among them. */
-    void near(double xM, double yM, IntConsumer each) {
+    public void near(double xM, double yM, IntConsumer each) {
         int cx = (int) Math.floor(xM / cellM);
         int cy = (int) Math.floor(yM / cellM);
         for (int dx = -1; dx <= 1; dx++) {
