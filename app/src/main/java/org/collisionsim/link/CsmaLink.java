@@ -7,12 +7,9 @@ package org.collisionsim.link;
  */
 public record CsmaLink(Propagation propagation) implements SharedChannel {
 
-    /** Broadcast frames go at the basic rate: no acknowledgement tells the sender a faster one works. */
-    public static final int RATE_MBPS = 6;
-
     @Override
     public Channel open(int nodes, long seed) {
-        return new CarrierSense(nodes, propagation, RATE_MBPS, seed);
+        return new CarrierSense(nodes, propagation, rateMbps(), seed);
     }
 
     @Override

@@ -110,7 +110,7 @@ public final class LinkBench {
                 deferred += c.deferred();
             }
             long sent = sends.size();
-            double load = sent * Airtime.frameNs(BEACON_BYTES, CsmaLink.RATE_MBPS) / (seconds * 1e9);
+            double load = sent * Airtime.frameNs(BEACON_BYTES, link.rateMbps()) / (seconds * 1e9);
             return new ContentionPoint(drones, sent, sent * (drones - 1), delivered, collided, deferred, load,
                     delivered == 0 ? Double.NaN : latencyNanos / delivered / 1e6);
         }
