@@ -87,20 +87,20 @@ public final class SummaryText {
         ChannelReport channel = b.channel();
         if (!channel.isEmpty()) {
             Latency l = channel.latency();
+            String latency = !channel.shared() ? "0 ms (a per-beacon model delivers in the instant of sending)"
+                    : String.format(Locale.ROOT, "%.3f ms mean, %.3f / %.3f / %.3f ms median / 90th / 99th percentile, "
+                    + "%.3f ms max", l.meanMs(), l.p50Ms(), l.p90Ms(), l.p99Ms(), l.maxMs());
             sb.append(String.format(Locale.ROOT, "Channel: airtime load %.1f %% mean, %.1f %% in the busiest second; "
-                    + "latency %s%n", 100 * channel.meanLoad(), 100 * channel.peakLoad(), channel.shared()
-                    ? String.format(Locale.ROOT, "%.3f ms mean, %.3f / %.3f / %.3f ms median / 90th / 99th "
-                    + "percentile, %.3f ms max", l.meanMs(), l.p50Ms(), l.p90Ms(), l.p99Ms(), l.maxMs())
-                    : "0 ms (a per-beacon model delivers in the instant of sending)"));
+                    + "latency %s%n", 100 * channel.meanLoad(), 100 * channel.peakLoad(), latency));
             if (channel.shared()) {
                 sb.append(String.format(Locale.ROOT, "    %d receptions lost by collision, %d frames deferred%n",
                         channel.lostByCollision(), channel.deferred()));
             }
             for (ChannelCounters c : channel.perDrone()) {
+                String contention = !channel.shared() ? ""
+                        : String.format(Locale.ROOT, ", %d by collision, %d deferred", c.lostByCollision(), c.deferred());
                 sb.append(String.format(Locale.ROOT, "    drone %d: %d sent, %d received, %d lost by propagation%s%n",
-                        c.node(), c.sent(), c.received(), c.lostByPropagation(), channel.shared()
-                        ? String.format(Locale.ROOT, ", %d by collision, %d deferred", c.lostByCollision(),
-                        c.deferred()) : ""));
+                        c.node(), c.sent(), c.received(), c.lostByPropagation(), contention));
             }
             sb.append("Delivery by distance:\n");
             for (DistanceBin d : channel.byDistance()) {
