@@ -18,7 +18,10 @@ import org.assertj.swing.fixture.DialogFixture;
 import org.assertj.swing.fixture.FrameFixture;
 import org.assertj.swing.fixture.JFileChooserFixture;
 import org.assertj.swing.timing.Timeout;
+import org.collisionsim.api.GeoPoint;
 import org.collisionsim.cli.Main;
+import org.collisionsim.mission.ScenarioWriter;
+import org.collisionsim.testkit.FakeDrone;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -118,15 +121,16 @@ class BatteryWindowTest {
 
     @Test
     void cancelStopsTheRunUnderWayAndShowsWhatFinished() throws Exception {
-        Path scenarios = scenarios("1-perpendicular", "6-crop-field");
+        Path scenarios = scenarios("1-perpendicular");
+        longFlight(scenarios);
         try (GuiHarness h = new GuiHarness(temp)) {
             FrameFixture w = started(h, scenarios, 1);
             BatteryWindow window = (BatteryWindow) w.target();
 
-            // the first scenario's pair done, the next run in its test: Cancel (the crop field's half-hour flight
-            // lasts seconds of wall time on virtual time, long enough to be caught)
+            // the first scenario's pair done, the next run in its test: Cancel (its three hours of flight cannot end
+            // before the click, however fast the engine)
             GuiHarness.await("the third run's test", BATTERY, () -> w.label("battery.running").text()
-                    .contains("#2 6-crop-field seed 1 with avoidance (test in progress)"));
+                    .contains("#2 long-flight seed 1 with avoidance (test in progress)"));
             assertThat(w.label("battery.timeLeft").text()).containsPattern("time left: about \\d");
             GuiHarness.clickUntil(w.button("battery.cancel"), "the battery to stop",
                     () -> w.label("battery.status").target().getText().startsWith("stopping"));
@@ -141,11 +145,11 @@ class BatteryWindowTest {
             assertThat(table[0][0]).isEqualTo("1-perpendicular");
             // the run under way landed and stopped its vehicles; it and the run not started have no results
             Path dir = window.batteryDir();
-            Path stopped = dir.resolve("6-crop-field/with-avoidance");
+            Path stopped = dir.resolve("long-flight/with-avoidance");
             assertThat(stopped.resolve("run.log")).content().contains("phase: shutting down");
             assertThat(stopped.resolve("summary.json")).doesNotExist();
-            assertThat(dir.resolve("6-crop-field/without-avoidance")).doesNotExist();
-            assertThat(dir.resolve("battery.log")).content().contains("#2 6-crop-field seed 1 with avoidance: FAILED",
+            assertThat(dir.resolve("long-flight/without-avoidance")).doesNotExist();
+            assertThat(dir.resolve("battery.log")).content().contains("#2 long-flight seed 1 with avoidance: FAILED",
                     "stopped (cancelled)");
             assertThat(dir.resolve("battery.txt")).content().contains("2 runs of the plan have no results yet");
 
@@ -156,7 +160,7 @@ class BatteryWindowTest {
 
     @Test
     void closingTheWindowMidBatteryStopsItAndClosesOnceTheVehiclesHaveStopped() throws Exception {
-        Path scenarios = scenarios("6-crop-field"); // half an hour of flight: seconds of wall time, long enough
+        Path scenarios = longFlight(temp.resolve("scenarios")); // three hours: it cannot end before the close
         try (GuiHarness h = new GuiHarness(temp)) {
             FrameFixture w = started(h, scenarios, 2);
             BatteryWindow window = (BatteryWindow) w.target();
@@ -219,6 +223,19 @@ class BatteryWindowTest {
         w.button("battery.start").requireEnabled(Timeout.timeout(60, TimeUnit.SECONDS));
         GuiHarness.clickUntil(w.button("battery.start"), "the battery to start",
                 () -> !w.textBox("battery.runs").target().isEnabled());
+    }
+
+    /**
+     * Writes into {@code dir} the scenario "long-flight": two drones 100 m apart flying 100 km side by side at
+     * 10 m/s, three hours on virtual time, which no engine flies before a test's click lands. Returns {@code dir}.
+     */
+    private static Path longFlight(Path dir) throws Exception {
+        GeoPoint a = new GeoPoint(39.48, -0.34, 0);
+        GeoPoint b = FakeDrone.offset(a, 0, 100, 0);
+        new ScenarioWriter().write(dir.resolve("long-flight"), "long-flight", "a 100 km survey, for a battery to be "
+                + "stopped in", List.of(new ScenarioWriter.DronePath(List.of(a, FakeDrone.offset(a, 100_000, 0, 0)), 10,
+                "east"), new ScenarioWriter.DronePath(List.of(b, FakeDrone.offset(b, 100_000, 0, 0)), 10, "east")));
+        return dir;
     }
 
     /** A folder holding copies of these thesis scenarios. */
